@@ -1,0 +1,1 @@
+# afodrive-design (issue 4): filled in by the design-tool work.

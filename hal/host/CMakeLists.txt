@@ -1,0 +1,1 @@
+# hal/host: binds the firmware to plant_sim.

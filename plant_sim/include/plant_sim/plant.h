@@ -1,0 +1,87 @@
+#pragma once
+// The simulated motor drive power stage: induction machine (stationary frame, stator current and
+// rotor flux, math.md section 3), mechanics and load, inverter (averaged or switching), DC link
+// and sensors. The plant owns time: the host HAL asks it to advance exactly one control period
+// with the compare values the firmware wrote, then samples the ADC at the carrier peak.
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "plant_sim/plant_config.h"
+
+namespace afo::plant {
+
+// Raw converter codes as the microcontroller's ADC would return them.
+struct AdcSample {
+  uint16_t current[3];  // phases a, b, c [counts], bipolar around mid-scale
+  uint16_t vdc;         // [counts]
+};
+
+// True physical state, for traces and tests (never fed to the firmware).
+struct PlantTruth {
+  double t = 0.0;                     // [s]
+  double i_alpha = 0.0, i_beta = 0.0; // stator current [A, alpha-beta, peak]
+  double psi_alpha = 0.0, psi_beta = 0.0; // rotor flux [Wb, alpha-beta]
+  double omega_m = 0.0;               // [rad/s mech]
+  double theta_m = 0.0;               // rotor angle [rad mech], unwrapped
+  double torque_e = 0.0;              // [N m]
+  double torque_load = 0.0;           // [N m]
+  double vdc = 0.0;                   // [V]
+  double v_alpha = 0.0, v_beta = 0.0; // stator voltage averaged over the last period [V]
+  double rs = 0.0;                    // [ohm] current value of the machine's Rs
+  std::array<double, 3> i_phase{};    // [A]
+};
+
+// Energy bookkeeping integrated with the state (for the energy-balance test).
+struct EnergyLedger {
+  double electrical_in = 0.0;  // int 3/2 Re(v i*) dt [J]
+  double copper_loss = 0.0;    // stator + rotor [J]
+  double mechanical_out = 0.0; // int T_e omega_m dt [J]
+  double magnetic_stored = 0.0;// current stored magnetic energy [J]
+  double kinetic_stored = 0.0; // 1/2 J omega^2 [J]
+};
+
+struct PlantStats {
+  uint64_t periods = 0;
+  uint64_t solver_steps = 0;   // CVODE internal steps (or RK4 steps)
+  uint64_t rhs_evals = 0;
+  uint64_t reinits = 0;
+};
+
+class Plant {
+ public:
+  explicit Plant(const PlantConfig& config);
+  ~Plant();
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  // Advance exactly one control period T = 1/pwm_frequency with the given duties (fraction of the
+  // period each leg's upper switch is commanded on, centred on the period's middle, [0, 1]) and
+  // gate enable. With the gates disabled the legs conduct through the diodes only.
+  void advance(const std::array<double, 3>& duty, bool gates_enabled);
+
+  // Advance by dt with the sine supply (validation mode), no inverter involved.
+  void advance_sine(double dt);
+
+  // ADC sample at the carrier peak, i.e. now (the start of the next period).
+  AdcSample sample_adc();
+  // Quadrature encoder count (4 * lines per revolution), wrapping modulo 2^32.
+  uint32_t encoder_count() const;
+
+  const PlantTruth& truth() const;
+  EnergyLedger energy() const;
+  const PlantStats& stats() const;
+  double period() const;
+  double time() const;
+
+  // Test hooks: set the electrical and mechanical state directly.
+  void set_state(double i_alpha, double i_beta, double psi_alpha, double psi_beta, double omega_m);
+  // Imposed speed (validation, estimator tests): speed held at omega_m [rad/s mech].
+  void set_imposed_speed(double omega_m);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace afo::plant

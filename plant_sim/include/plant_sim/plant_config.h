@@ -1,0 +1,100 @@
+#pragma once
+// Configuration of the simulated drive hardware: machine, inverter, DC link, sensors, load.
+// SI units; speeds mechanical unless the name says electrical. Host-only (C++17, double).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "config/motor_params.h"
+
+namespace afo::plant {
+
+enum class InverterModel { averaged, switching };
+enum class Integrator { cvode, rk4 };
+
+struct DcLinkConfig {
+  bool stiff = true;                 // ideal source at vdc_nominal
+  double vdc_nominal = 537.0;        // [V] (380 V rms line, rectified peak)
+  double capacitance = 470e-6;       // [F] finite link (stiff = false)
+  double source_resistance = 2.0;    // [ohm] between rectifier/source and capacitor
+  bool rectifier = true;             // diode: the source cannot absorb regenerated energy
+  double brake_resistance = 0.0;     // [ohm] chopper resistor, 0 = none
+  double brake_on_voltage = 700.0;   // [V] chopper threshold
+};
+
+struct InverterConfig {
+  InverterModel model = InverterModel::averaged;
+  double pwm_frequency = 10e3;   // [Hz]; the control period equals the PWM period
+  double dead_time = 0.0;        // [s] (switching model)
+  double device_drop = 0.0;      // [V] constant on-state drop of switch or diode (switching model)
+  double device_resistance = 0.0;// [ohm] on-state slope resistance (switching model)
+  DcLinkConfig dc;
+};
+
+struct AdcChannelError {
+  double offset_counts = 0.0;  // added to the ideal code [counts]
+  double gain_error = 0.0;     // relative, 0.01 = +1 %
+};
+
+struct SensorConfig {
+  int adc_bits = 12;
+  double current_full_scale = 5.0;   // [A] current at which the bipolar current ADC saturates (+-)
+  double vdc_full_scale = 800.0;     // [V] DC-link voltage at full-scale code
+  AdcChannelError current[3];        // phases a, b, c
+  AdcChannelError vdc;
+  double current_noise_counts = 0.0; // Gaussian noise sigma [counts]
+  double vdc_noise_counts = 0.0;
+  uint64_t noise_seed = 1;
+  int encoder_lines = 1024;          // quadrature: 4 * lines counts per mechanical revolution
+  bool ideal = false;                // no quantisation, no noise, no errors (values still as counts)
+};
+
+// Load torque profile, the sum of its terms. Positive torque opposes positive rotation
+// (a load), negative torque drives it (overhauling).
+struct LoadTerm {
+  enum class Kind { constant, passive, step, ramp, viscous } kind = Kind::constant;
+  double torque = 0.0;      // [N m] constant / passive magnitude / step size / ramp end value
+  double t_start = 0.0;     // [s] step time or ramp start
+  double t_end = 0.0;       // [s] ramp end
+  double coefficient = 0.0; // [N m s/rad] viscous (speed-proportional) load
+  double speed_band = 0.05; // [rad/s] passive torque: tanh smoothing band around zero speed
+};
+
+struct MechanicsConfig {
+  bool imposed_speed = false;     // speed follows speed_profile instead of the torque balance
+  double initial_speed = 0.0;     // [rad/s mech]
+  std::vector<LoadTerm> load;
+};
+
+// Ideal three-phase sinusoidal supply for validation (direct-on-line start), used instead of the
+// inverter when enabled.
+struct SineSupplyConfig {
+  bool enabled = false;
+  double voltage_ll_rms = 380.0;  // [V]
+  double frequency = 50.0;        // [Hz]
+};
+
+struct IntegratorConfig {
+  Integrator method = Integrator::cvode;
+  double rtol = 1e-6;
+  double atol_current = 1e-7;   // [A]
+  double atol_flux = 1e-7;      // [Wb]
+  double atol_speed = 1e-6;     // [rad/s]
+  double rk4_step = 1e-6;       // [s] fixed step of the reference integrator
+};
+
+struct PlantConfig {
+  afo::cfg::MotorParams motor;      // the real machine (may differ from the firmware's belief)
+  InverterConfig inverter;
+  SensorConfig sensors;
+  MechanicsConfig mechanics;
+  SineSupplyConfig sine_supply;
+  IntegratorConfig integrator;
+  // Stator resistance drift of the real machine: rs(t) = rs * (1 + rs_drift_rel * ramp(t)),
+  // ramp rising linearly from 0 at rs_drift_t0 to 1 at rs_drift_t1.
+  double rs_drift_rel = 0.0;
+  double rs_drift_t0 = 0.0;
+  double rs_drift_t1 = 0.0;
+};
+
+}  // namespace afo::plant
