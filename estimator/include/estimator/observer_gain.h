@@ -10,13 +10,15 @@
 //  - pole_placement (the paper's, after Kubota et al.): observer poles = k x motor poles in the
 //    stationary frame, needing both rows:  K1 = (k-1)(a1+a5), K2 = (k-1) w_r,
 //    H1 = (k^2-1) a4 + (k-1)(k a1 - a5)/n,  H2 = -(k-1) w_r / n.
-//  - stabilised (the product default): the same K1, K2, H1, but H2 chosen so that the speed
-//    term of Im(det M) cancels in the closed form of G(0) (math.md section 7):
-//      Im(det M) = w_e (gamma - K1 + 1/(sigma T_r)) + w_r d - (K2 + n H2)/T_r,  d = K1 + n H1 - gamma
-//    With K2 + n H2 = T_r d w_r_hat the estimator's DC gain becomes
-//      G(0) = n |lam|^2 (gamma - K1 + 1/(sigma T_r)) w_e^2 / |det M|^2 >= 0
-//    at every operating point: the regenerating band where G(0) < 0 is gone and only
-//    w_e = 0 (the physically unobservable point) remains.
+//  - stabilised (the product default): the same K1, K2, H1, but H2 chosen from the closed form
+//    of G(0) (math.md section 7). With d = K1 + n H1 - gamma and c = gamma - K1 + 1/(sigma T_r),
+//      Im(det M) = c w_e + d w_r - (K2 + n H2)/T_r,     G(0) = n |lam|^2 w_e Im(det M) / |det M|^2.
+//    Setting K2 + n H2 = T_r d w_r beta gives Im(det M) = c w_e + d w_r (1 - beta): with beta = 1
+//    G(0) >= 0 everywhere, zero only at w_e = 0 (the physically unobservable point). beta = 1
+//    costs bandwidth at high speed (|det M| grows with w_r^2), and there the regenerating band
+//    0 < w_e/w_r < rho (1 - beta) cannot be reached anyway, because |w_e - w_r| = |slip| is
+//    bounded by the torque limit. So beta is 1 up to |w_r| = m * slip_max and then falls just
+//    fast enough that the band stays below the largest slip:  rho (1 - beta) = 1 - m slip_max/|w_r|.
 //  - zero: K = 0 (open-loop model), the reference of the paper's section 4.
 #include "estimator/observer_model.h"
 #include "numeric/complex.h"
@@ -36,55 +38,63 @@ struct ObserverGain {
   num::Complex<T> flux_row;     // k_f = H1 + j H2 (per step, per unit)
 };
 
-// Speed-independent parts of a gain design, computed once at init (and again when Rs_hat moves
-// enough to matter, since a1 depends on it).
+// Parts of a gain design that do not depend on the speed estimate; cheap enough to recompute
+// every step, which keeps them consistent with Rs_hat (a1 depends on it).
 template <typename T>
 struct ObserverGainPlan {
   ObserverGainDesign design;
-  T k;            // pole factor
-  T k1;           // K1 h
-  T h1;           // H1 h (per unit)
-  T k2_per_w;     // K2 = k2_per_w * w_r,  w_r = electrical angle per step
-  T h2_per_w;     // H2 = h2_per_w * w_r
+  T k1;          // K1 h
+  T h1;          // H1 h (per unit)
+  T k2_per_w;    // K2 = k2_per_w * w_r,  w_r = electrical angle per step
+  T h2_per_w;    // pole placement: H2 = h2_per_w * w_r
+  T tr_d;        // stabilised: T_r d (dimensionless)
+  T inv_rho;     // stabilised: 1/rho of the underlying pole placement, c/(-d)
+  T slip_margin; // stabilised: m * slip_max * h [rad per step]
+  T inv_n;
 };
 
 template <typename T>
 ObserverGainPlan<T> plan_observer_gain(const ObserverModel<T>& m, T rs_pu, ObserverGainDesign design,
-                                       T k) {
+                                       T k, T slip_margin_step) {
   ObserverGainPlan<T> g;
-  g.design = design;
-  g.k = k;
   const T zero = T(0.0f);
-  if (design == kGainZero) {
-    g.k1 = zero;
-    g.h1 = zero;
-    g.k2_per_w = zero;
-    g.h2_per_w = zero;
-    return g;
-  }
   const T one = T(1.0f);
+  g.design = design;
+  g.inv_n = num::div(one, m.n);
   const T gamma = rs_pu * m.rs_to_gamma;
   const T a1 = -(gamma + m.r_r);
-  const T km1 = k - one;
+  const T km1 = design == kGainZero ? zero : k - one;
   g.k1 = km1 * (a1 + m.a5);
-  g.h1 = (k * k - one) * m.a4 + num::div(km1 * (k * a1 - m.a5), m.n);
+  g.h1 = (k * k - one) * m.a4 + km1 * (k * a1 - m.a5) * g.inv_n;
+  if (design == kGainZero) g.h1 = zero;
   g.k2_per_w = km1;
-  if (design == kGainPolePlacement) {
-    g.h2_per_w = num::div(-km1, m.n);
-  } else {
-    // K2 + n H2 = T_r d w_r  (per step: multiply the rate by h on both sides)
-    const T d = g.k1 + m.n * g.h1 - gamma;
-    g.h2_per_w = num::div(m.tr_over_h * d - km1, m.n);
-  }
+  g.h2_per_w = -km1 * g.inv_n;
+  const T d = g.k1 + m.n * g.h1 - gamma;
+  const T c = gamma - g.k1 + m.inv_sigma_tr;
+  g.tr_d = m.tr_over_h * d;
+  g.inv_rho = d < zero ? num::div(c, -d) : zero;
+  g.slip_margin = slip_margin_step;
   return g;
+}
+
+// beta of the stabilised design at electrical angle per step w_r (see the header comment).
+template <typename T>
+inline T stabilisation_weight(const ObserverGainPlan<T>& g, T w_r) {
+  const T w = num::abs(w_r);
+  if (!(w > g.slip_margin)) return T(1.0f);
+  const T rho_needed = T(1.0f) - num::div(g.slip_margin, w);
+  return num::clamp(T(1.0f) - rho_needed * g.inv_rho, T(0.0f), T(1.0f));
 }
 
 // The gain at the present speed estimate; w_r = omega_r_hat h [rad electrical per step].
 template <typename T>
 ObserverGain<T> observer_gain(const ObserverGainPlan<T>& g, T w_r) {
   ObserverGain<T> out;
-  out.current_row = num::Complex<T>(g.k1, g.k2_per_w * w_r);
-  out.flux_row = num::Complex<T>(g.h1, g.h2_per_w * w_r);
+  const T k2 = g.k2_per_w * w_r;
+  T h2 = g.h2_per_w * w_r;
+  if (g.design == kGainStabilised) h2 = (g.tr_d * w_r * stabilisation_weight(g, w_r) - k2) * g.inv_n;
+  out.current_row = num::Complex<T>(g.k1, k2);
+  out.flux_row = num::Complex<T>(g.h1, h2);
   return out;
 }
 

@@ -44,6 +44,7 @@ struct ObserverModel {
   T a5;            // -h / T_r
   T b;             // b' h
   T tr_over_h;     // T_r / h
+  T inv_sigma_tr;  // h / (sigma T_r)
   T speed_to_step; // omega_b h: electrical angle per step at 1 pu speed [rad]
 };
 
@@ -64,6 +65,7 @@ ObserverModel<T> make_observer_model(const MotorModelParams<T>& p, T h) {
   m.a5 = -h / t_r;
   m.b = h / l_sigma * p.voltage_base / p.current_base;
   m.tr_over_h = t_r / h;
+  m.inv_sigma_tr = h / (l_sigma / p.ls * t_r);
   m.speed_to_step = p.speed_base * h;
   return m;
 }

@@ -1,0 +1,166 @@
+#ifndef AFODRIVE_ESTIMATOR_ADAPTIVE_FLUX_OBSERVER_H
+#define AFODRIVE_ESTIMATOR_ADAPTIVE_FLUX_OBSERVER_H
+// Adaptive full-order flux observer, eq. (4), with PI speed adaptation (eqs. (5)-(7)) and
+// stator-resistance adaptation (eq. (35)), in the stationary frame.
+//
+// Why the stationary frame: the observer then needs no angle, so it is independent of the field
+// orientation it feeds (in IFOC the angle itself comes from the estimated speed), and the
+// measured currents enter without a rotation. The price is that in steady state the states are
+// sinusoids at omega_e, up to 500 rad/s electrical, which the discretisation must follow.
+//
+// Discretisation: the model is linear for a step in which v, the measured current and the
+// estimates are held, x' = F x + g with F = A_hat + [k_c; k_f] C. Its exact solution over a step
+// is x+ = x + (e^{Fh} - I) F^-1 (F x + g); this is evaluated as the truncated series
+//   x+ = x + f0 + f1/2! + f2/3! + ...,   f0 = h (F x + g),  f_{m+1} = (F h) f_m,
+// i.e. the Taylor expansion of the matrix exponential to order `order` (1 = forward Euler). With
+// |F h| <= 0.25 at 500 rad/s the third-order truncation error is below 2e-4 per step, and it
+// damps (not amplifies) a pure rotation, unlike forward Euler and the second order. Because the
+// inverter holds the voltage over the period (zero-order hold), a model discretised this way has
+// no sampling bias in steady state: the measured bias at 2 rad/s, 50 % load is in docs/estimator.md.
+//
+// Timing per ISR k: the state holds the prediction x_hat(k) made at k-1. step() compares it with
+// the current measured at k, updates the adaptive parameters, then predicts x_hat(k+1) with the
+// voltage the inverter applies over [k, k+1] (commanded at k-1) and the gain at the new estimate.
+#include <stdint.h>
+
+#include "estimator/observer_gain.h"
+#include "estimator/observer_model.h"
+#include "estimator/rs_adaptation.h"
+#include "estimator/speed_adaptation.h"
+#include "numeric/complex.h"
+
+namespace afo {
+namespace est {
+
+// Why the estimator refuses to continue. Reported to the drive's protection, which trips.
+enum EstimatorFault {
+  kEstimatorOk = 0,
+  kEstimatorNonFinite = 1,
+  kEstimatorFluxOutOfRange = 2,
+  kEstimatorSpeedOutOfRange = 3
+};
+
+template <typename T>
+struct ObserverParams {
+  ObserverModel<T> model;
+  ObserverGainDesign gain_design;
+  T pole_factor;          // k of the pole-placement part
+  T slip_margin_step;     // m * slip_max * h, for the stabilised design [rad per step]
+  int16_t order;          // terms of the exponential series, 1..4
+  SpeedAdaptationParams<T> speed;
+  RsAdaptationParams<T> rs;
+  T max_flux_sq;          // divergence guard [pu^2]
+};
+
+template <typename T>
+struct ObserverInputs {
+  num::Complex<T> i_meas;     // measured stator current at k [pu, alpha-beta]
+  num::Complex<T> v_applied;  // average stator voltage over [k, k+1] [pu, alpha-beta]
+  T torque_current;           // i_q at k, for the Rs-adaptation gate [pu]
+  T stator_frequency;         // omega_e, for the Rs-adaptation gate [pu]
+  bool adapt_speed;
+  bool adapt_rs;
+};
+
+template <typename T>
+struct ObserverState {
+  num::Complex<T> i_hat;    // [pu]
+  num::Complex<T> lam_hat;  // rotor flux [pu]
+  num::Complex<T> error;    // last i - i_hat [pu]
+  SpeedAdaptationState<T> speed;
+  RsAdaptationState<T> rs;
+  EstimatorFault fault;
+  ObserverState() : fault(kEstimatorOk) {}
+};
+
+template <typename T>
+inline void observer_reset(const ObserverParams<T>& p, ObserverState<T>& s, T rs_initial_pu) {
+  s = ObserverState<T>();
+  rs_adaptation_reset(s.rs, rs_initial_pu);
+  (void)p;
+}
+
+namespace detail {
+// y = F x for the observer matrix F (per step):
+//   F = [ a1 + k_c    a2 - j n w ]
+//       [ a4 + k_f    a5 + j w   ]
+template <typename T>
+struct ObserverMatrix {
+  num::Complex<T> f11, f12, f21, f22;
+};
+template <typename T>
+inline void apply(const ObserverMatrix<T>& f, const num::Complex<T>& x1, const num::Complex<T>& x2,
+                  num::Complex<T>& y1, num::Complex<T>& y2) {
+  y1 = f.f11 * x1 + f.f12 * x2;
+  y2 = f.f21 * x1 + f.f22 * x2;
+}
+template <typename T>
+inline bool finite(const num::Complex<T>& z) {
+  return num::is_finite(z.re) && num::is_finite(z.im);
+}
+}  // namespace detail
+
+template <typename T>
+inline void observer_step(const ObserverParams<T>& p, ObserverState<T>& s, const ObserverInputs<T>& in) {
+  if (s.fault != kEstimatorOk) return;
+  const ObserverModel<T>& m = p.model;
+
+  // Adaptation on the innovation at k (eqs. (5)-(7) and (35)).
+  s.error = in.i_meas - s.i_hat;
+  speed_adaptation_step(p.speed, s.speed, s.error, s.lam_hat, in.adapt_speed);
+  rs_adaptation_step(p.rs, s.rs, s.error, s.i_hat, in.adapt_rs, in.torque_current, in.stator_frequency);
+
+  // Observer matrix at the new estimates, eq. (4) with the gain of eq. (10) and flux rows.
+  const T w = s.speed.estimate * m.speed_to_step;  // electrical angle per step
+  const T rs = s.rs.estimate;
+  const ObserverGainPlan<T> plan = plan_observer_gain(m, rs, p.gain_design, p.pole_factor, p.slip_margin_step);
+  const ObserverGain<T> gain = observer_gain(plan, w);
+  const T a1 = -(rs * m.rs_to_gamma + m.r_r);
+  detail::ObserverMatrix<T> f;
+  f.f11 = num::Complex<T>(a1, T(0.0f)) + gain.current_row;
+  f.f12 = num::Complex<T>(m.a2, -m.n * w);
+  f.f21 = num::Complex<T>(m.a4, T(0.0f)) + gain.flux_row;
+  f.f22 = num::Complex<T>(m.a5, w);
+
+  // f0 = h (F x + g), g = [b v - k_c i; -k_f i]  (the gain acts on i_hat - i).
+  num::Complex<T> d1, d2;
+  detail::apply(f, s.i_hat, s.lam_hat, d1, d2);
+  d1 = d1 + m.b * in.v_applied - gain.current_row * in.i_meas;
+  d2 = d2 - gain.flux_row * in.i_meas;
+
+  num::Complex<T> i_next = s.i_hat + d1;
+  num::Complex<T> lam_next = s.lam_hat + d2;
+  // 1/m! for the series terms m = 2..4.
+  static const float kInverseFactorial[5] = {1.0f, 1.0f, 0.5f, 0.166666667f, 0.0416666667f};
+  for (int16_t term = 2; term <= p.order && term <= 4; ++term) {
+    num::Complex<T> e1, e2;
+    detail::apply(f, d1, d2, e1, e2);
+    d1 = e1;
+    d2 = e2;
+    const T c = T(kInverseFactorial[term]);
+    i_next = i_next + c * d1;
+    lam_next = lam_next + c * d2;
+  }
+
+  // Guards: a diverging or corrupted estimator stops here and reports why.
+  if (!detail::finite(i_next) || !detail::finite(lam_next) || !num::is_finite(s.speed.estimate) ||
+      !num::is_finite(s.rs.estimate)) {
+    s.fault = kEstimatorNonFinite;
+    return;
+  }
+  if (num::norm2(lam_next) > p.max_flux_sq) {
+    s.fault = kEstimatorFluxOutOfRange;
+    return;
+  }
+  if (!(num::abs(s.speed.estimate) < p.speed.max_speed)) {
+    s.fault = kEstimatorSpeedOutOfRange;
+    return;
+  }
+  s.i_hat = i_next;
+  s.lam_hat = lam_next;
+}
+
+}  // namespace est
+}  // namespace afo
+
+#endif

@@ -1,0 +1,321 @@
+#ifndef AFODRIVE_FIRMWARE_DRIVE_H
+#define AFODRIVE_FIRMWARE_DRIVE_H
+// The drive: one pure step per PWM period. Inputs are the raw ADC frame, the encoder count and
+// the command; outputs are the compare values. Everything else lives in DriveState, which a test
+// constructs; no clock, no globals, no statics.
+//
+// State machine: idle -> calibrating (ADC offsets, PWM off) -> magnetising (flux built at zero
+// torque, frame frozen) -> running; any trip -> fault (PWM off, latched until cleared).
+#include <stdint.h>
+
+#include "control/current_controller.h"
+#include "control/encoder_speed.h"
+#include "control/flux_reference.h"
+#include "control/modulator.h"
+#include "control/rotor_flux_model.h"
+#include "control/speed_controller.h"
+#include "control/transforms.h"
+#include "estimator/adaptive_flux_observer.h"
+#include "firmware/drive_params.h"
+#include "firmware/faults.h"
+#include "hal/hal_types.h"
+
+namespace afo {
+namespace fw {
+
+enum DriveStateId {
+  kStateIdle = 0,
+  kStateCalibrating = 1,
+  kStateMagnetising = 2,
+  kStateRunning = 3,
+  kStateFault = 4
+};
+
+// What the outside world asks for. SI, mechanical speed.
+struct DriveCommand {
+  float speed_ref;     // [rad/s mech]
+  float id_ref;        // [A] current mode only
+  float iq_ref;        // [A] current mode only
+  bool run;
+  bool rs_adaptation;  // enable stator-resistance adaptation
+  bool clear_fault;
+  DriveCommand() : speed_ref(0.0f), id_ref(0.0f), iq_ref(0.0f), run(false), rs_adaptation(false), clear_fault(false) {}
+};
+
+template <typename T>
+struct DriveState {
+  DriveStateId id;
+  FaultCode fault;
+  int32_t counter;               // steps in the present state
+  int32_t offset_sum[3];
+  int16_t offset[3];             // calibrated zero-current codes
+  bool calibrated;
+  int16_t speed_divider;
+  // control
+  T theta_e;                     // field angle at this sample [rad]
+  T theta_slip;                  // sensored: slip angle added to the rotor angle [rad]
+  T omega_r;                     // speed used by the control [pu electrical]
+  T omega_e;                     // stator frequency [pu]
+  T omega_s;                     // slip [pu]
+  T torque_ref;                  // [pu]
+  T flux_ref;                    // [pu]
+  num::Complex<T> i_ref;         // [pu, dq]
+  num::Complex<T> i_dq;          // [pu]
+  num::Complex<T> v_dq;          // [pu]
+  num::Complex<T> i_ab;          // [pu]
+  num::Complex<T> v_pending;     // voltage the inverter applies over the coming period [pu, alpha-beta]
+  T vdc;                         // [pu]
+  T v_mag;                       // |v_dq| last command [pu]
+  T speed_ref;                   // [pu]
+  bool clipped;
+  ctl::CurrentControllerState<T> current;
+  ctl::SpeedControllerState<T> speed;
+  ctl::RotorFluxModelState<T> flux_model;
+  ctl::FluxReferenceState<T> flux_ref_state;
+  ctl::EncoderSpeedState<T> encoder;
+  est::ObserverState<T> observer;
+  T duty[3];
+  DriveState()
+      : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
+        theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
+        torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag(T(0.0f)), speed_ref(T(0.0f)), clipped(false) {
+    for (int k = 0; k < 3; ++k) {
+      offset_sum[k] = 0;
+      offset[k] = 0;
+      duty[k] = T(0.5f);
+    }
+  }
+};
+
+namespace detail {
+
+template <typename T>
+inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
+  s.current = ctl::CurrentControllerState<T>();
+  s.speed = ctl::SpeedControllerState<T>();
+  s.flux_model = ctl::RotorFluxModelState<T>();
+  s.flux_ref_state = ctl::FluxReferenceState<T>();
+  est::observer_reset(p.observer, s.observer, p.rs_initial);
+  s.theta_e = T(0.0f);
+  s.theta_slip = T(0.0f);
+  s.omega_r = T(0.0f);
+  s.omega_e = T(0.0f);
+  s.omega_s = T(0.0f);
+  s.torque_ref = T(0.0f);
+  s.i_ref = num::Complex<T>();
+  s.v_dq = num::Complex<T>();
+  s.v_pending = num::Complex<T>();
+  s.speed_divider = 0;
+}
+
+template <typename T>
+inline void trip(DriveState<T>& s, FaultCode code) {
+  if (s.id == kStateFault) return;
+  s.id = kStateFault;
+  s.fault = code;
+  s.counter = 0;
+}
+
+template <typename T>
+inline FaultCode estimator_fault_code(est::EstimatorFault f) {
+  switch (f) {
+    case est::kEstimatorNonFinite: return kFaultEstimatorNonFinite;
+    case est::kEstimatorFluxOutOfRange: return kFaultEstimatorFlux;
+    case est::kEstimatorSpeedOutOfRange: return kFaultEstimatorSpeed;
+    default: return kFaultNone;
+  }
+}
+
+// Field-oriented control for one period; returns false if it tripped.
+template <typename T>
+inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t encoder, const DriveCommand& cmd,
+                         bool magnetising) {
+  const T zero = T(0.0f);
+  // Speed and angle feedback. The observer runs in every closed-loop mode (its estimate is the
+  // feedback only in sensorless mode), fed with the voltage applied over [k, k+1].
+  est::ObserverInputs<T> oin;
+  oin.i_meas = s.i_ab;
+  oin.v_applied = s.v_pending;
+  oin.torque_current = s.i_dq.im;
+  oin.stator_frequency = s.omega_e;
+  oin.adapt_speed = !magnetising || p.mode != kModeSensorless || s.counter > p.magnetise_steps / 2;
+  oin.adapt_rs = cmd.rs_adaptation && !magnetising;
+  est::observer_step(p.observer, s.observer, oin);
+  if (s.observer.fault != est::kEstimatorOk) {
+    trip(s, estimator_fault_code<T>(s.observer.fault));
+    return false;
+  }
+  if (p.mode == kModeSensorless) {
+    s.omega_r = s.observer.speed.estimate;
+  } else {
+    ctl::encoder_speed_update(p.encoder, s.encoder, encoder);
+    s.omega_r = ctl::encoder_speed_pu(p.encoder, s.encoder);
+    const T theta_rotor = T(static_cast<float>(p.encoder.pole_pairs)) * s.encoder.theta;
+    s.theta_e = num::wrap_pi(theta_rotor + s.theta_slip);
+  }
+  if (num::abs(s.omega_r) > p.overspeed) {
+    trip(s, kFaultOverspeed);
+    return false;
+  }
+
+  const num::Complex<T> unit = num::unit_vector(s.theta_e);
+  s.i_dq = ctl::park(s.i_ab, unit);
+  ctl::rotor_flux_update(p.flux_model, s.flux_model, s.i_dq.re);
+  const T lam = num::max_of(s.flux_model.lam_r, p.flux_model.min_flux);
+
+  // References.
+  const T v_max = ctl::voltage_limit(p.modulator, s.vdc);
+  s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, s.v_mag, v_max);
+  T id_ref = num::div(s.flux_ref, p.flux_model.lm_pu);
+  T iq_ref = zero;
+  if (p.mode == kModeCurrent) {
+    id_ref = T(cmd.id_ref / p.base.current);
+    iq_ref = T(cmd.iq_ref / p.base.current);
+  } else if (!magnetising) {
+    if (++s.speed_divider >= p.speed_decimation) {
+      s.speed_divider = 0;
+      s.speed_ref = T(cmd.speed_ref / p.base.mech_speed);
+      const T iq_room = num::sqrt(num::max_of(p.max_current * p.max_current - id_ref * id_ref, zero));
+      const T torque_room = num::min_of(p.torque_limit, p.torque_per_current_flux * lam * iq_room);
+      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r, torque_room);
+    }
+    iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
+  }
+  id_ref = num::min_of(id_ref, p.max_current);
+  const T iq_max = num::sqrt(num::max_of(p.max_current * p.max_current - id_ref * id_ref, zero));
+  iq_ref = num::clamp(iq_ref, -iq_max, iq_max);
+  s.i_ref = num::Complex<T>(id_ref, iq_ref);
+
+  // Indirect field orientation: slip from the torque current and the model flux.
+  s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);
+  s.omega_e = s.omega_r + s.omega_s;
+  if (magnetising) s.omega_e = zero;
+
+  bool saturated = false;
+  s.v_dq = ctl::current_control(p.current, s.current, s.i_ref, s.i_dq, s.omega_e, lam, v_max, saturated);
+  s.v_mag = num::sqrt(num::norm2(s.v_dq));
+
+  // The voltage computed now is applied over [k+1, k+2]: rotate it to that interval's middle.
+  const T advance = T(1.5f) * s.omega_e * p.speed_to_angle;
+  const num::Complex<T> unit_v = num::unit_vector(num::wrap_pi(s.theta_e + advance));
+  const ctl::ModulatorOutput<T> mod =
+      ctl::modulate(p.modulator, ctl::inverse_park(s.v_dq, unit_v), ctl::inverse_park(s.i_ref, unit_v), s.vdc);
+  for (int k = 0; k < 3; ++k) s.duty[k] = mod.duty[k];
+  s.clipped = mod.clipped;
+  s.v_pending = mod.v_applied;
+
+  // Advance the field angle to the next sample.
+  const T d_theta = s.omega_e * p.speed_to_angle;
+  if (p.mode == kModeSensorless) s.theta_e = num::wrap_pi(s.theta_e + d_theta);
+  else s.theta_slip = num::wrap_pi(s.theta_slip + s.omega_s * p.speed_to_angle);
+  return true;
+}
+
+template <typename T>
+inline void volts_per_hertz_step(const DriveParams<T>& p, DriveState<T>& s, const DriveCommand& cmd) {
+  s.speed_ref = T(cmd.speed_ref / p.base.mech_speed);
+  s.omega_e = s.speed_ref;
+  const T v = p.vf_boost + p.vf_volts_per_speed * num::abs(s.speed_ref);
+  s.v_dq = num::Complex<T>(T(0.0f), v);
+  const num::Complex<T> unit = num::unit_vector(s.theta_e);
+  s.i_dq = ctl::park(s.i_ab, unit);
+  const ctl::ModulatorOutput<T> mod =
+      ctl::modulate(p.modulator, ctl::inverse_park(s.v_dq, unit), s.i_ab, s.vdc);
+  for (int k = 0; k < 3; ++k) s.duty[k] = mod.duty[k];
+  s.v_pending = mod.v_applied;
+  s.theta_e = num::wrap_pi(s.theta_e + s.omega_e * p.speed_to_angle);
+}
+
+}  // namespace detail
+
+// One PWM period. `pwm` receives the compare values for the next period.
+template <typename T>
+inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::AdcFrame& adc, uint32_t encoder,
+                       const DriveCommand& cmd, hal::PwmCommand& pwm) {
+  ++s.counter;
+  // Measurements in per unit.
+  T i_phase[3];
+  bool at_rail = false;
+  for (int k = 0; k < 3; ++k) {
+    const int32_t code = static_cast<int32_t>(adc.current[k]);
+    at_rail = at_rail || code == 0 || code == static_cast<int32_t>(p.adc_max);
+    i_phase[k] = T(static_cast<float>(code - s.offset[k])) * p.current_per_count;
+  }
+  s.vdc = T(static_cast<float>(adc.vdc)) * p.vdc_per_count;
+  s.i_ab = ctl::clarke(i_phase[0], i_phase[1], i_phase[2]);
+
+  // Protection, every period, before anything is commanded.
+  const bool gates_on = s.id == kStateMagnetising || s.id == kStateRunning;
+  if (adc.fault_inputs & 1u) detail::trip(s, kFaultHardwareTrip);
+  if (s.calibrated) {
+    for (int k = 0; k < 3; ++k)
+      if (num::abs(i_phase[k]) > p.overcurrent) detail::trip(s, kFaultOvercurrent);
+    if (gates_on && at_rail) detail::trip(s, kFaultAdcRail);
+  }
+  if (s.vdc > p.vdc_max) detail::trip(s, kFaultOvervoltage);
+  if (gates_on && s.vdc < p.vdc_min) detail::trip(s, kFaultUndervoltage);
+
+  bool enable = false;
+  switch (s.id) {
+    case kStateIdle:
+      if (cmd.run) {
+        s.id = s.calibrated ? kStateMagnetising : kStateCalibrating;
+        s.counter = 0;
+        for (int k = 0; k < 3; ++k) s.offset_sum[k] = 0;
+        detail::reset_control(p, s);
+      }
+      break;
+    case kStateCalibrating:
+      for (int k = 0; k < 3; ++k) s.offset_sum[k] += static_cast<int32_t>(adc.current[k]);
+      if (s.counter >= p.calibration_samples) {
+        for (int k = 0; k < 3; ++k)
+          s.offset[k] = static_cast<int16_t>((s.offset_sum[k] + p.calibration_samples / 2) / p.calibration_samples);
+        s.calibrated = true;
+        s.id = cmd.run ? kStateMagnetising : kStateIdle;
+        s.counter = 0;
+        detail::reset_control(p, s);
+      }
+      break;
+    case kStateMagnetising:
+    case kStateRunning:
+      if (!cmd.run) {
+        s.id = kStateIdle;
+        s.counter = 0;
+        break;
+      }
+      if (p.mode == kModeVoltsPerHertz) {
+        detail::volts_per_hertz_step(p, s, cmd);
+        s.id = kStateRunning;
+        enable = true;
+        break;
+      }
+      if (detail::control_step(p, s, encoder, cmd, s.id == kStateMagnetising)) {
+        enable = true;
+        if (s.id == kStateMagnetising && s.counter >= p.magnetise_steps) {
+          s.id = kStateRunning;
+          s.counter = 0;
+        }
+      }
+      break;
+    case kStateFault:
+      if (cmd.clear_fault && !cmd.run) {
+        s.id = kStateIdle;
+        s.fault = kFaultNone;
+        s.counter = 0;
+      }
+      break;
+  }
+  if (s.id == kStateFault) enable = false;
+  pwm.enable = enable;
+  const float period = static_cast<float>(p.pwm_period_counts);
+  for (int k = 0; k < 3; ++k) {
+    const float counts = num::to_float(s.duty[k]) * period + 0.5f;
+    pwm.compare[k] = enable ? static_cast<uint16_t>(counts) : static_cast<uint16_t>(p.pwm_period_counts / 2);
+  }
+  if (!enable) s.v_pending = num::Complex<T>();
+}
+
+}  // namespace fw
+}  // namespace afo
+
+#endif

@@ -1,0 +1,94 @@
+#ifndef AFODRIVE_FIRMWARE_DRIVE_CONFIG_H
+#define AFODRIVE_FIRMWARE_DRIVE_CONFIG_H
+// Everything the firmware is told about its motor, board and design targets, in SI units and
+// float (the C28x has a 32-bit double under COFF, so nothing here is double). On the host this is
+// filled from the motor and scenario files; on target from the header that
+// `afodrive-design --emit-config` writes. drive_params.h turns it into per-unit coefficients once,
+// at init, so the ISR never computes a design.
+#include <stdint.h>
+
+namespace afo {
+namespace fw {
+
+enum ControlMode {
+  kModeVoltsPerHertz = 0,  // build level 1: open loop, no current control
+  kModeCurrent = 1,        // build level 2: current references from the command, sensored angle
+  kModeSensored = 2,       // build level 3: speed loop on the encoder
+  kModeSensorless = 3      // build level 4: speed loop and field angle from the estimator
+};
+
+struct MotorConfig {
+  float rs, rr, ls, lr, lm;  // [ohm, H] T-equivalent circuit
+  int16_t pole_pairs;
+  float inertia;             // [kg m^2]
+  float rated_torque;        // [N m]
+  float rated_frequency;     // [Hz]
+  float rated_voltage_ll_rms;// [V]
+  float rated_flux;          // [Wb peak]
+  float max_current;         // [A peak]
+  float max_speed;           // [rad/s mech]
+};
+
+struct BoardConfig {
+  float pwm_frequency;       // [Hz] = control rate
+  uint16_t pwm_period_counts;// compare value of 100 % duty
+  int16_t adc_bits;
+  float current_full_scale;  // [A] at the bipolar ADC's rail
+  float vdc_full_scale;      // [V] at the top code
+  float vdc_nominal;         // [V] used for the field-weakening design
+  float dead_time;           // [s]
+  float device_drop;         // [V]
+  int16_t encoder_lines;
+  int16_t calibration_samples; // ADC offset calibration length (PWM off)
+};
+
+struct ControlDesign {
+  float current_bandwidth;   // alpha_c [rad/s]
+  float speed_bandwidth;     // alpha_s [rad/s]
+  int16_t speed_decimation;  // speed loop every N ISRs
+  float torque_limit;        // [N m]
+  float max_accel;           // speed-reference slew [rad/s^2 mech], 0 = none
+  float magnetise_time;      // [s] before the speed loop starts
+  float voltage_margin;      // fraction of the linear voltage limit used by the current loop
+  float deadtime_current_band; // [A] width of the smooth dead-time characteristic
+  bool deadtime_compensation;
+  float encoder_bandwidth;   // [rad/s] of the encoder speed tracking loop
+  float fw_design_torque;    // [N m] torque at which the field-weakening speed is designed
+};
+
+struct EstimatorDesign {
+  int16_t gain_design;       // est::ObserverGainDesign
+  float pole_factor;         // k
+  float slip_margin;         // m in the stabilised design
+  int16_t order;             // discretisation order (1 = forward Euler)
+  float speed_kp;            // [rad/s elec per A/Wb] on eps_n = eps/|lam|^2 (docs/estimator.md)
+  float speed_ki;            // [rad/s^2 elec per A/Wb]
+  float rs_kp;               // [ohm per unit eps_R/|i|^2]
+  float rs_ki;               // [ohm/s]
+  float rs_min_rel, rs_max_rel;       // clamp, relative to nominal Rs
+  float rs_enable_torque_current;     // [A] |i_q| gate
+  float rs_enable_stator_frequency;   // [rad/s elec] |omega_e| gate
+  float rs_initial_rel;               // observer's initial Rs relative to the motor file's
+  float min_flux_rel;                 // adaptation starts above this fraction of rated flux
+  float max_flux_rel;                 // divergence guard, multiple of rated flux
+};
+
+struct ProtectionConfig {
+  float overcurrent;         // [A peak] instantaneous, any phase
+  float vdc_max, vdc_min;    // [V]
+  float overspeed;           // [rad/s mech], on the speed the control uses
+};
+
+struct DriveConfig {
+  int16_t mode;              // ControlMode
+  MotorConfig motor;
+  BoardConfig board;
+  ControlDesign control;
+  EstimatorDesign estimator;
+  ProtectionConfig protection;
+};
+
+}  // namespace fw
+}  // namespace afo
+
+#endif

@@ -1,0 +1,209 @@
+#ifndef AFODRIVE_FIRMWARE_DRIVE_PARAMS_H
+#define AFODRIVE_FIRMWARE_DRIVE_PARAMS_H
+// Per-unit coefficients of every block, computed once at init from DriveConfig (float math, no
+// ISR cost), then converted to the scalar type T of the build.
+#include <math.h>
+
+#include "control/current_controller.h"
+#include "control/encoder_speed.h"
+#include "control/flux_reference.h"
+#include "control/modulator.h"
+#include "control/rotor_flux_model.h"
+#include "control/speed_controller.h"
+#include "estimator/adaptive_flux_observer.h"
+#include "firmware/drive_config.h"
+#include "firmware/per_unit.h"
+
+namespace afo {
+namespace fw {
+
+template <typename T>
+struct DriveParams {
+  ControlMode mode;
+  PerUnitBase base;
+  T step;                      // h [s]
+  // measurement scaling
+  T current_per_count;         // [pu per count]
+  T vdc_per_count;             // [pu per count]
+  int16_t adc_mid;             // bipolar zero code
+  uint16_t adc_max;
+  uint16_t pwm_period_counts;
+  int16_t calibration_samples;
+  int32_t magnetise_steps;
+  int16_t speed_decimation;
+  // blocks
+  ctl::CurrentControllerParams<T> current;
+  ctl::SpeedControllerParams<T> speed;
+  ctl::RotorFluxModelParams<T> flux_model;
+  ctl::FluxReferenceParams<T> flux_ref;
+  ctl::ModulatorParams<T> modulator;
+  ctl::EncoderSpeedParams<T> encoder;
+  est::ObserverParams<T> observer;
+  T rs_nominal;                // [pu]
+  T rs_initial;                // observer's initial belief [pu]
+  T torque_per_current_flux;   // Lm/Lr: T' = (Lm/Lr) lam' i_q'
+  T torque_limit;              // [pu]
+  T max_current;               // [pu]
+  T speed_to_angle;            // omega_b h: electrical angle per step at 1 pu
+  T vf_volts_per_speed;        // V/f slope [pu voltage per pu speed]
+  T vf_boost;                  // [pu]
+  // protection
+  T overcurrent;               // [pu]
+  T vdc_max, vdc_min;          // [pu]
+  T overspeed;                 // [pu electrical]
+};
+
+namespace detail {
+// Steady-state stator voltage magnitude in the field frame at rated flux lam, torque te and
+// electrical speed omega_e, SI (math.md section 3 with lam_qr = 0).
+inline float steady_voltage(const MotorConfig& m, float lam, float te, float omega_e) {
+  const float l_sigma = m.ls - m.lm * m.lm / m.lr;
+  const float i_d = lam / m.lm;
+  const float i_q = te / (1.5f * static_cast<float>(m.pole_pairs) * (m.lm / m.lr) * lam);
+  const float v_d = m.rs * i_d - omega_e * l_sigma * i_q;
+  const float v_q = m.rs * i_q + omega_e * (l_sigma * i_d + (m.lm / m.lr) * lam);
+  return sqrtf(v_d * v_d + v_q * v_q);
+}
+}  // namespace detail
+
+template <typename T>
+DriveParams<T> make_drive_params(const DriveConfig& c) {
+  DriveParams<T> p;
+  const PerUnitBase b = make_per_unit_base(c);
+  const MotorConfig& m = c.motor;
+  const float h = 1.0f / c.board.pwm_frequency;
+  const float pp = static_cast<float>(m.pole_pairs);
+  const float l_sigma = m.ls - m.lm * m.lm / m.lr;
+  const float t_r = m.lr / m.rr;
+  const float r_sigma = m.rs + m.rr * (m.lm / m.lr) * (m.lm / m.lr);
+  p.mode = static_cast<ControlMode>(c.mode);
+  p.base = b;
+  p.step = T(h);
+
+  const float half_range = static_cast<float>(1L << (c.board.adc_bits - 1));
+  p.current_per_count = T(1.0f / half_range);
+  p.adc_max = static_cast<uint16_t>((1L << c.board.adc_bits) - 1);
+  p.vdc_per_count = T(c.board.vdc_full_scale / static_cast<float>(p.adc_max) / b.voltage);
+  p.adc_mid = static_cast<int16_t>(half_range);
+  p.pwm_period_counts = c.board.pwm_period_counts;
+  p.calibration_samples = c.board.calibration_samples;
+  p.magnetise_steps = static_cast<int32_t>(c.control.magnetise_time / h);
+  p.speed_decimation = c.control.speed_decimation > 0 ? c.control.speed_decimation : 1;
+
+  // Current loop: IMC design kp = alpha_c L_sigma, ki = alpha_c R_sigma (docs/control.md).
+  const float z_to_pu = 1.0f / b.impedance;
+  p.current.pi.kp = T(c.control.current_bandwidth * l_sigma * z_to_pu);
+  p.current.pi.ki_step = T(c.control.current_bandwidth * r_sigma * z_to_pu * h);
+  p.current.x_sigma = T(b.speed * l_sigma * z_to_pu);
+  p.current.lm_over_lr = T(m.lm / m.lr);
+
+  // Speed loop: double pole at -alpha_s for J s^2 + kp s + ki (docs/control.md), in per unit:
+  // torque T_b per mechanical speed omega_b/p_p.
+  const float h_speed = h * static_cast<float>(p.speed_decimation);
+  const float a_s = c.control.speed_bandwidth;
+  p.speed.pi.kp = T(2.0f * a_s * m.inertia * b.mech_speed / b.torque);
+  p.speed.pi.ki_step = T(a_s * a_s * m.inertia * b.mech_speed / b.torque * h_speed);
+  p.speed.max_accel_step = T(c.control.max_accel * h_speed / b.mech_speed);
+
+  p.flux_model.decay = T(1.0f - expf(-h / t_r));
+  p.flux_model.lm_pu = T(m.lm * b.current / b.flux);
+  p.flux_model.slip_gain = T(m.lm / t_r * b.current / (b.flux * b.speed));
+  p.flux_model.min_flux = T(0.05f * m.rated_flux / b.flux);
+
+  // Field weakening starts where the steady voltage at rated flux and the design torque reaches
+  // the usable circle at the nominal DC link (bisection on omega_e, init only).
+  const float v_usable = c.board.vdc_nominal * 0.577350269f * c.control.voltage_margin;
+  float w_lo = 0.0f, w_hi = 20.0f * b.speed;
+  if (detail::steady_voltage(m, m.rated_flux, c.control.fw_design_torque, 0.0f) >= v_usable) w_hi = 0.0f;
+  for (int16_t it = 0; it < 60 && w_hi > 0.0f; ++it) {
+    const float w_mid = 0.5f * (w_lo + w_hi);
+    if (detail::steady_voltage(m, m.rated_flux, c.control.fw_design_torque, w_mid) < v_usable) w_lo = w_mid;
+    else w_hi = w_mid;
+  }
+  p.flux_ref.rated_flux = T(m.rated_flux / b.flux);
+  p.flux_ref.min_flux = T(0.2f * m.rated_flux / b.flux);
+  p.flux_ref.voltage_margin = T(0.98f);
+  p.flux_ref.trim_gain_step = T(20.0f * h);
+  p.flux_ref.omega_fw = T(w_lo / b.speed);
+
+  p.modulator.dead_time_fraction = T(c.board.dead_time * c.board.pwm_frequency);
+  p.modulator.device_drop = T(c.board.device_drop / b.voltage);
+  p.modulator.inv_current_band = T(b.current / c.control.deadtime_current_band);
+  p.modulator.max_modulation = T(c.control.voltage_margin);
+  p.modulator.compensate = c.control.deadtime_compensation;
+
+  const float a_e = c.control.encoder_bandwidth;
+  p.encoder.rad_per_count = T(6.28318531f / (4.0f * static_cast<float>(c.board.encoder_lines)));
+  p.encoder.kp = T(2.0f * a_e * h);
+  p.encoder.ki = T(a_e * h * a_e * h);
+  p.encoder.step_to_speed = T(pp / (b.speed * h));
+  p.encoder.pole_pairs = m.pole_pairs;
+
+  // Estimator.
+  est::MotorModelParams<float> mm;
+  mm.rs = m.rs;
+  mm.rr = m.rr;
+  mm.ls = m.ls;
+  mm.lr = m.lr;
+  mm.lm = m.lm;
+  mm.current_base = b.current;
+  mm.flux_base = b.flux;
+  mm.voltage_base = b.voltage;
+  mm.speed_base = b.speed;
+  const est::ObserverModel<float> om = est::make_observer_model(mm, h);
+  est::ObserverModel<T>& o = p.observer.model;
+  o.step = T(om.step);
+  o.rs_to_gamma = T(om.rs_to_gamma);
+  o.rs_nominal = T(om.rs_nominal);
+  o.r_r = T(om.r_r);
+  o.a2 = T(om.a2);
+  o.n = T(om.n);
+  o.a4 = T(om.a4);
+  o.a5 = T(om.a5);
+  o.b = T(om.b);
+  o.tr_over_h = T(om.tr_over_h);
+  o.inv_sigma_tr = T(om.inv_sigma_tr);
+  o.speed_to_step = T(om.speed_to_step);
+  const EstimatorDesign& e = c.estimator;
+  p.observer.gain_design = static_cast<est::ObserverGainDesign>(e.gain_design);
+  p.observer.pole_factor = T(e.pole_factor);
+  const float slip_max = m.rr * c.control.torque_limit / (1.5f * pp * m.rated_flux * m.rated_flux);
+  p.observer.slip_margin_step = T(e.slip_margin * slip_max * h);
+  p.observer.order = e.order;
+  // eps_n' = eps_n psi_b / I_b and omega' = omega / omega_b (docs/estimator.md).
+  const float speed_gain_scale = b.current / (b.flux * b.speed);
+  p.observer.speed.kp = T(e.speed_kp * speed_gain_scale);
+  p.observer.speed.ki_step = T(e.speed_ki * speed_gain_scale * h);
+  p.observer.speed.min_flux_sq = T((e.min_flux_rel * m.rated_flux / b.flux) * (e.min_flux_rel * m.rated_flux / b.flux));
+  p.observer.speed.max_speed = T(1.5f * m.max_speed * pp / b.speed);
+  p.rs_nominal = T(om.rs_nominal);
+  p.rs_initial = T(om.rs_nominal * e.rs_initial_rel);
+  p.observer.rs.kp = T(e.rs_kp * z_to_pu);
+  p.observer.rs.ki_step = T(e.rs_ki * z_to_pu * h);
+  p.observer.rs.rs_min = T(om.rs_nominal * e.rs_min_rel);
+  p.observer.rs.rs_max = T(om.rs_nominal * e.rs_max_rel);
+  p.observer.rs.min_torque_current = T(e.rs_enable_torque_current / b.current);
+  p.observer.rs.min_stator_frequency = T(e.rs_enable_stator_frequency / b.speed);
+  p.observer.rs.min_current_sq = T(0.01f * (m.rated_flux / m.lm / b.current) * (m.rated_flux / m.lm / b.current));
+  const float max_flux = e.max_flux_rel * m.rated_flux / b.flux;
+  p.observer.max_flux_sq = T(max_flux * max_flux);
+
+  p.torque_per_current_flux = T(m.lm / m.lr);
+  p.torque_limit = T(c.control.torque_limit / b.torque);
+  p.max_current = T(m.max_current / b.current);
+  p.speed_to_angle = T(b.speed * h);
+  const float v_rated = m.rated_voltage_ll_rms * 0.816496581f;  // peak phase
+  p.vf_volts_per_speed = T(v_rated / b.voltage);
+  p.vf_boost = T(m.rs * m.rated_flux / m.lm / b.voltage);
+
+  p.overcurrent = T(c.protection.overcurrent / b.current);
+  p.vdc_max = T(c.protection.vdc_max / b.voltage);
+  p.vdc_min = T(c.protection.vdc_min / b.voltage);
+  p.overspeed = T(c.protection.overspeed * pp / b.speed);
+  return p;
+}
+
+}  // namespace fw
+}  // namespace afo
+
+#endif

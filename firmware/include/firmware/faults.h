@@ -1,0 +1,24 @@
+#ifndef AFODRIVE_FIRMWARE_FAULTS_H
+#define AFODRIVE_FIRMWARE_FAULTS_H
+// Fault codes latched by the drive (docs/reliability.md). Every trip turns the PWM off in the
+// ISR that detects it and stays latched until an explicit clear with the run command off.
+namespace afo {
+namespace fw {
+
+enum FaultCode {
+  kFaultNone = 0,
+  kFaultOvercurrent = 1,       // |i_x| above the software threshold
+  kFaultHardwareTrip = 2,      // fault input line (comparator / trip zone)
+  kFaultOvervoltage = 3,       // DC link above vdc_max
+  kFaultUndervoltage = 4,      // DC link below vdc_min while the gates are enabled
+  kFaultOverspeed = 5,         // speed used by the control beyond the limit
+  kFaultAdcRail = 6,           // a current channel at a rail code: sensor or wiring fault
+  kFaultEstimatorNonFinite = 7,
+  kFaultEstimatorFlux = 8,     // estimated flux out of range
+  kFaultEstimatorSpeed = 9     // estimated speed out of range
+};
+
+}  // namespace fw
+}  // namespace afo
+
+#endif
