@@ -30,6 +30,7 @@ struct PlantTruth {
   double v_alpha = 0.0, v_beta = 0.0; // stator voltage averaged over the last period [V]
   double rs = 0.0;                    // [ohm] current value of the machine's Rs
   std::array<double, 3> i_phase{};    // [A]
+  double i_alpha_avg = 0.0, i_beta_avg = 0.0; // stator current averaged over the last period [A]
 };
 
 // Energy bookkeeping integrated with the state (for the energy-balance test).
@@ -39,6 +40,14 @@ struct EnergyLedger {
   double mechanical_out = 0.0; // int T_e omega_m dt [J]
   double magnetic_stored = 0.0;// current stored magnetic energy [J]
   double kinetic_stored = 0.0; // 1/2 J omega^2 [J]
+  // Additions: the rest of the mechanical and DC-link books.
+  double friction_loss = 0.0;  // int B omega_m^2 dt [J]
+  double load_work = 0.0;      // int T_load omega_m dt [J] (work done on the load)
+  double dc_link_out = 0.0;    // int vdc i_inverter dt [J] (energy drawn from the link by the inverter)
+  double device_loss = 0.0;    // int sum (V_drop |i| + R i^2) dt [J] (switch and diode conduction)
+  double source_in = 0.0;      // int vdc i_source dt [J] (finite link: into the capacitor node)
+  double brake_loss = 0.0;     // int vdc i_brake dt [J]
+  double capacitor_stored = 0.0; // 1/2 C vdc^2 [J] (finite link; 0 when stiff)
 };
 
 struct PlantStats {

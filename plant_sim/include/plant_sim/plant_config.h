@@ -11,6 +11,10 @@ namespace afo::plant {
 
 enum class InverterModel { averaged, switching };
 enum class Integrator { cvode, rk4 };
+// CVODE linear multistep family. adams: Adams-Moulton with the fixed-point nonlinear solver (no
+// Jacobian, the default: measured faster, see plant.cpp); bdf: BDF + dense direct solver with
+// the analytic Jacobian.
+enum class CvodeMethod { adams, bdf };
 
 struct DcLinkConfig {
   bool stiff = true;                 // ideal source at vdc_nominal
@@ -20,6 +24,7 @@ struct DcLinkConfig {
   bool rectifier = true;             // diode: the source cannot absorb regenerated energy
   double brake_resistance = 0.0;     // [ohm] chopper resistor, 0 = none
   double brake_on_voltage = 700.0;   // [V] chopper threshold
+  double brake_hysteresis = 10.0;    // [V] chopper turns off again below brake_on_voltage - this
 };
 
 struct InverterConfig {
@@ -46,7 +51,9 @@ struct SensorConfig {
   double vdc_noise_counts = 0.0;
   uint64_t noise_seed = 1;
   int encoder_lines = 1024;          // quadrature: 4 * lines counts per mechanical revolution
-  bool ideal = false;                // no quantisation, no noise, no errors (values still as counts)
+  // No noise, offset or gain error. The codes are still quantised (AdcSample holds integer
+  // counts), so "ideal" means an ideal quantiser, not an infinite-resolution one.
+  bool ideal = false;
 };
 
 // Load torque profile, the sum of its terms. Positive torque opposes positive rotation
@@ -81,6 +88,10 @@ struct IntegratorConfig {
   double atol_flux = 1e-7;      // [Wb]
   double atol_speed = 1e-6;     // [rad/s]
   double rk4_step = 1e-6;       // [s] fixed step of the reference integrator
+  CvodeMethod cvode_method = CvodeMethod::adams;
+  int max_order = 0;            // CVodeSetMaxOrd, 0 = CVODE's default (12 Adams, 5 BDF)
+  double init_step = 0.0;       // [s] first step after every reinit; 0 = use the last step size
+                                // of the previous segment (clipped to the segment), < 0 = CVODE's own estimate
 };
 
 struct PlantConfig {
