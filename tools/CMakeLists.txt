@@ -1,1 +1,4 @@
 # Host programs.
+add_executable(afodrive-hil hil/afodrive_hil.cpp)
+target_link_libraries(afodrive-hil PRIVATE afo_hal_host CLI11::CLI11 afo_warnings)
+target_compile_definitions(afodrive-hil PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

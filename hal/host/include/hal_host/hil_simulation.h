@@ -1,0 +1,60 @@
+#pragma once
+// The host closed loop: the unchanged firmware (afo::fw::Drive<float>) running in its ISR against
+// the simulated power stage through HostHal. The plant owns time.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "firmware/isr.h"
+#include "hal_host/host_hal.h"
+#include "hal_host/scenario.h"
+#include "hal_host/trace.h"
+#include "plant_sim/plant.h"
+
+namespace afo::host {
+
+struct RunSummary {
+  double simulated = 0.0;           // [s]
+  int fault = 0;                    // first latched fault code, 0 = none
+  double fault_time = -1.0;         // [s]
+  double final_tracking_rms = 0.0;  // rms(omega_m - omega_ref) over the last 0.5 s [rad/s]
+  double final_tracking_max = 0.0;
+  double max_estimate_error = 0.0;  // max |omega_hat_obs - omega_m| while running [rad/s]
+  double peak_phase_current = 0.0;  // [A]
+  double rms_phase_current = 0.0;   // over the last 0.5 s [A]
+  double wall_seconds = 0.0;
+  uint64_t periods = 0;
+  uint64_t solver_steps = 0;
+};
+
+class HilSimulation {
+ public:
+  explicit HilSimulation(const Scenario& scenario);
+  ~HilSimulation();
+
+  // Runs the whole scenario. If `trace` is given, one row per log_decimation periods with
+  // trace_columns(). `on_row` (optional) sees every logged row too.
+  RunSummary run(TraceWriter* trace, const std::function<void(const std::vector<double>&)>& on_row = {});
+
+  // Advances one control period (for tests that drive the loop themselves).
+  void step();
+  afo::fw::DriveCommand command_at(double t) const;
+  std::vector<double> trace_row() const;
+
+  const Scenario& scenario() const { return scenario_; }
+  afo::plant::Plant& plant() { return *plant_; }
+  afo::fw::Drive<float>& drive() { return *drive_; }
+  HostHal& hal() { return *hal_; }
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<afo::plant::Plant> plant_;
+  std::unique_ptr<HostHal> hal_;
+  std::unique_ptr<afo::fw::Drive<float>> drive_;
+  afo::fw::DriveCommand last_command_;
+  float prev_v_alpha_ = 0.0f, prev_v_beta_ = 0.0f;
+  std::array<double, 3> logged_duty_{};
+};
+
+}  // namespace afo::host

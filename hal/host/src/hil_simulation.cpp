@@ -1,0 +1,129 @@
+#include "hal_host/hil_simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace afo::host {
+
+using afo::fw::DlogChannel;
+
+HilSimulation::HilSimulation(const Scenario& scenario) : scenario_(scenario) {
+  plant_ = std::make_unique<afo::plant::Plant>(scenario_.plant);
+  hal_ = std::make_unique<HostHal>(*plant_, scenario_.drive.board.pwm_period_counts,
+                                   1.1 * scenario_.drive.protection.overcurrent);
+  drive_ = std::make_unique<afo::fw::Drive<float>>(afo::fw::make_drive_params<float>(scenario_.drive),
+                                                   static_cast<int16_t>(scenario_.dlog_prescaler));
+}
+
+HilSimulation::~HilSimulation() = default;
+
+afo::fw::DriveCommand HilSimulation::command_at(double t) const {
+  afo::fw::DriveCommand c;
+  c.run = t >= scenario_.run_start;
+  c.speed_ref = static_cast<float>(scenario_.speed_reference.at(t));
+  c.id_ref = static_cast<float>(scenario_.id_reference.at(t));
+  c.iq_ref = static_cast<float>(scenario_.iq_reference.at(t));
+  c.rs_adaptation = scenario_.rs_adaptation_start >= 0.0 && t >= scenario_.rs_adaptation_start;
+  return c;
+}
+
+void HilSimulation::step() {
+  const afo::hal::DlogRecord before = hal_->last_record();
+  prev_v_alpha_ = before.channel[afo::fw::kDlogValpha];
+  prev_v_beta_ = before.channel[afo::fw::kDlogVbeta];
+  last_command_ = command_at(plant_->time());
+  drive_->on_pwm_interrupt(*hal_, last_command_);
+  logged_duty_ = hal_->active_duty();
+}
+
+std::vector<double> HilSimulation::trace_row() const {
+  const afo::plant::PlantTruth& x = plant_->truth();
+  const afo::hal::DlogRecord& r = hal_->last_record();
+  const auto ch = [&](DlogChannel c) { return static_cast<double>(r.channel[c]); };
+  return {x.t,
+          static_cast<double>(last_command_.speed_ref),
+          x.omega_m,
+          ch(afo::fw::kDlogSpeed),
+          ch(afo::fw::kDlogThetaE),
+          x.torque_e,
+          x.torque_load,
+          x.i_phase[0],
+          x.i_phase[1],
+          x.i_phase[2],
+          ch(afo::fw::kDlogIsd),
+          ch(afo::fw::kDlogIsq),
+          ch(afo::fw::kDlogVsd),
+          ch(afo::fw::kDlogVsq),
+          ch(afo::fw::kDlogPsiHat),
+          x.rs,
+          ch(afo::fw::kDlogRsHat),
+          x.vdc,
+          ch(afo::fw::kDlogFault),
+          ch(afo::fw::kDlogState),
+          ch(afo::fw::kDlogSpeedObserver),
+          ch(afo::fw::kDlogTorqueRef),
+          static_cast<double>(prev_v_alpha_),
+          static_cast<double>(prev_v_beta_),
+          x.i_alpha,
+          x.i_beta,
+          std::hypot(x.psi_alpha, x.psi_beta),
+          ch(afo::fw::kDlogFluxModel),
+          ch(afo::fw::kDlogFluxRef),
+          ch(afo::fw::kDlogRsActive),
+          logged_duty_[0],
+          logged_duty_[1],
+          logged_duty_[2],
+          ch(afo::fw::kDlogEpsN)};
+}
+
+RunSummary HilSimulation::run(TraceWriter* trace, const std::function<void(const std::vector<double>&)>& on_row) {
+  RunSummary s;
+  const double period = plant_->period();
+  const uint64_t n = static_cast<uint64_t>(std::llround(scenario_.duration / period));
+  const double final_window = std::min(0.5, 0.5 * scenario_.duration);
+  double sq_track = 0.0, sq_current = 0.0;
+  uint64_t n_final = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (uint64_t k = 0; k < n; ++k) {
+    step();
+    const double t = plant_->time();
+    const afo::plant::PlantTruth& x = plant_->truth();
+    const auto& st = drive_->state();
+    if (st.fault != afo::fw::kFaultNone && s.fault == 0) {
+      s.fault = st.fault;
+      s.fault_time = t;
+    }
+    const double ipk = std::max({std::fabs(x.i_phase[0]), std::fabs(x.i_phase[1]), std::fabs(x.i_phase[2])});
+    s.peak_phase_current = std::max(s.peak_phase_current, ipk);
+    if (st.id == afo::fw::kStateRunning) {
+      const double est = static_cast<double>(afo::num::to_float(st.observer.speed.estimate)) *
+                         drive_->params().base.mech_speed;
+      s.max_estimate_error = std::max(s.max_estimate_error, std::fabs(est - x.omega_m));
+    }
+    if (t >= scenario_.duration - final_window) {
+      const double e = x.omega_m - last_command_.speed_ref;
+      sq_track += e * e;
+      s.final_tracking_max = std::max(s.final_tracking_max, std::fabs(e));
+      sq_current += (x.i_phase[0] * x.i_phase[0] + x.i_phase[1] * x.i_phase[1] + x.i_phase[2] * x.i_phase[2]) / 3.0;
+      ++n_final;
+    }
+    if (k % static_cast<uint64_t>(scenario_.log_decimation) == 0 && (trace || on_row)) {
+      const std::vector<double> row = trace_row();
+      if (trace) trace->row(row);
+      if (on_row) on_row(row);
+    }
+    hal_->advance_plant();
+  }
+  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.simulated = plant_->time();
+  s.periods = n;
+  s.solver_steps = plant_->stats().solver_steps;
+  if (n_final) {
+    s.final_tracking_rms = std::sqrt(sq_track / static_cast<double>(n_final));
+    s.rms_phase_current = std::sqrt(sq_current / static_cast<double>(n_final));
+  }
+  return s;
+}
+
+}  // namespace afo::host

@@ -1,0 +1,315 @@
+#include "hal_host/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "config/toml_reader.h"
+
+namespace afo::host {
+
+using afo::cfg::TableView;
+using afo::cfg::TomlReader;
+
+double Profile::at(double t) const {
+  if (points.empty()) return 0.0;
+  if (t <= points.front().first) return interpolation == Interpolation::step && t < points.front().first ? 0.0 : points.front().second;
+  for (size_t k = 1; k < points.size(); ++k) {
+    if (t < points[k].first) {
+      if (interpolation == Interpolation::step) return points[k - 1].second;
+      const auto& [t0, v0] = points[k - 1];
+      const auto& [t1, v1] = points[k];
+      return v0 + (v1 - v0) * (t - t0) / (t1 - t0);
+    }
+  }
+  return points.back().second;
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Profile read_profile(const TableView& t) {
+  Profile p;
+  std::string interp = t.string_or("interpolation", "step");
+  if (interp == "linear") p.interpolation = Profile::Interpolation::linear;
+  else if (interp != "step") t.fail("interpolation", "must be \"step\" or \"linear\"");
+  // points = [[t, value], ...]
+  auto times = t.number_array("times");
+  auto values = t.number_array("values");
+  if (times.size() != values.size() || times.empty())
+    t.fail("values", "needs one value per entry of times (got " + std::to_string(values.size()) + " values for " +
+                         std::to_string(times.size()) + " times)");
+  for (size_t k = 0; k < times.size(); ++k) {
+    if (k > 0 && !(times[k] > times[k - 1])) t.fail("times", "must be strictly increasing");
+    p.points.emplace_back(times[k], values[k]);
+  }
+  return p;
+}
+
+afo::plant::LoadTerm read_load(const TableView& t) {
+  afo::plant::LoadTerm l;
+  using K = afo::plant::LoadTerm::Kind;
+  std::string kind = t.string("kind");
+  if (kind == "constant") {
+    l.kind = K::constant;
+    l.torque = t.number("torque");
+  } else if (kind == "passive") {
+    l.kind = K::passive;
+    l.torque = t.non_negative("torque", "N m");
+    l.speed_band = t.number_or("speed_band", 0.05);
+  } else if (kind == "step") {
+    l.kind = K::step;
+    l.torque = t.number("torque");
+    l.t_start = t.non_negative("time", "s");
+  } else if (kind == "ramp") {
+    l.kind = K::ramp;
+    l.torque = t.number("torque");
+    l.t_start = t.non_negative("t_start", "s");
+    l.t_end = t.number("t_end");
+    if (!(l.t_end > l.t_start)) t.fail("t_end", "must be after t_start");
+  } else if (kind == "viscous") {
+    l.kind = K::viscous;
+    l.coefficient = t.number("coefficient");
+  } else {
+    t.fail("kind", "must be one of constant, passive, step, ramp, viscous");
+  }
+  return l;
+}
+
+}  // namespace
+
+afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& m, const afo::plant::PlantConfig& plant) {
+  afo::fw::DriveConfig c{};
+  c.mode = afo::fw::kModeSensorless;
+  c.motor.rs = static_cast<float>(m.rs);
+  c.motor.rr = static_cast<float>(m.rr);
+  c.motor.ls = static_cast<float>(m.ls);
+  c.motor.lr = static_cast<float>(m.lr);
+  c.motor.lm = static_cast<float>(m.lm);
+  c.motor.pole_pairs = static_cast<int16_t>(m.pole_pairs);
+  c.motor.inertia = static_cast<float>(m.inertia);
+  c.motor.rated_torque = static_cast<float>(m.rated_torque);
+  c.motor.rated_frequency = static_cast<float>(m.rated_frequency);
+  c.motor.rated_voltage_ll_rms = static_cast<float>(m.rated_voltage_ll_rms);
+  c.motor.rated_flux = static_cast<float>(m.rated_flux);
+  c.motor.max_current = static_cast<float>(m.max_current);
+  c.motor.max_speed = static_cast<float>(m.max_speed);
+
+  const auto& inv = plant.inverter;
+  const auto& sen = plant.sensors;
+  c.board.pwm_frequency = static_cast<float>(inv.pwm_frequency);
+  c.board.pwm_period_counts = 5000;  // 100 MHz up-down counter at 10 kHz (C2000 ePWM)
+  c.board.adc_bits = static_cast<int16_t>(sen.adc_bits);
+  c.board.current_full_scale = static_cast<float>(sen.current_full_scale);
+  c.board.vdc_full_scale = static_cast<float>(sen.vdc_full_scale);
+  c.board.vdc_nominal = static_cast<float>(inv.dc.vdc_nominal);
+  c.board.dead_time = static_cast<float>(inv.dead_time);
+  c.board.device_drop = static_cast<float>(inv.device_drop);
+  c.board.encoder_lines = static_cast<int16_t>(sen.encoder_lines);
+  c.board.calibration_samples = 256;
+
+  // Control design targets (docs/control.md).
+  c.control.current_bandwidth = static_cast<float>(2.0 * kPi * 250.0);
+  c.control.speed_bandwidth = 20.0f;
+  c.control.speed_decimation = 1;
+  c.control.torque_limit = static_cast<float>(2.0 * m.rated_torque);
+  c.control.max_accel = 0.0f;
+  c.control.magnetise_time = static_cast<float>(std::max(0.1, 8.0 * m.t_r()));
+  c.control.voltage_margin = 0.95f;
+  c.control.deadtime_current_band = static_cast<float>(0.05 * m.max_current / 2.5);
+  c.control.deadtime_compensation = inv.dead_time > 0.0 || inv.device_drop > 0.0;
+  c.control.encoder_bandwidth = 300.0f;
+  c.control.fw_design_torque = static_cast<float>(0.5 * m.rated_torque);
+
+  // Estimator (docs/estimator.md).
+  c.estimator.gain_design = 2;  // stabilised
+  c.estimator.pole_factor = 1.0f;
+  c.estimator.slip_margin = 1.2f;
+  c.estimator.order = 3;
+  c.estimator.speed_kp = 300.0f;
+  c.estimator.speed_ki = 30000.0f;
+  c.estimator.rs_kp = 0.0f;
+  c.estimator.rs_ki = 200.0f;
+  c.estimator.rs_min_rel = 0.5f;
+  c.estimator.rs_max_rel = 2.0f;
+  c.estimator.rs_enable_torque_current = static_cast<float>(0.1 * m.rated_torque / (1.5 * m.pole_pairs * m.lm / m.lr * m.rated_flux));
+  c.estimator.rs_enable_stator_frequency = 1.0f;
+  c.estimator.rs_initial_rel = 1.0f;
+  c.estimator.min_flux_rel = 0.2f;
+  c.estimator.max_flux_rel = 3.0f;
+
+  c.protection.overcurrent = static_cast<float>(1.4 * m.max_current);
+  c.protection.vdc_max = static_cast<float>(std::min(0.95 * sen.vdc_full_scale, 1.4 * inv.dc.vdc_nominal));
+  c.protection.vdc_min = static_cast<float>(0.5 * inv.dc.vdc_nominal);
+  c.protection.overspeed = static_cast<float>(1.2 * m.max_speed);
+  return c;
+}
+
+Scenario load_scenario(const std::string& path) {
+  TomlReader doc(path);
+  TableView root = doc.root();
+  Scenario s;
+  s.source_file = path;
+
+  TableView sc = root.table("scenario");
+  s.name = sc.string("name");
+  s.description = sc.string_or("description", "");
+  s.duration = sc.positive("duration", "s");
+  std::string motor_file = afo::cfg::resolve_relative(path, sc.string("motor"));
+  afo::cfg::MotorParams motor;
+  try {
+    motor = afo::cfg::load_motor_file(motor_file);
+  } catch (const afo::cfg::ConfigError& e) {
+    throw;  // already names the motor file, line and key
+  } catch (const std::exception&) {
+    sc.fail("motor", "cannot read motor file " + motor_file);
+  }
+  s.plant.motor = motor;
+  std::string mode = sc.string_or("mode", "sensorless");
+
+  // Inverter and DC link.
+  auto& inv = s.plant.inverter;
+  if (auto t = root.optional_table("inverter")) {
+    std::string model = t->string_or("model", "averaged");
+    if (model == "switching") inv.model = afo::plant::InverterModel::switching;
+    else if (model != "averaged") t->fail("model", "must be \"averaged\" or \"switching\"");
+    inv.pwm_frequency = t->has("pwm_frequency") ? t->in_range("pwm_frequency", 1e3, 50e3, "Hz") : 10e3;
+    inv.dead_time = t->has("dead_time") ? t->non_negative("dead_time", "s") : 0.0;
+    if (inv.dead_time * inv.pwm_frequency >= 0.1)
+      t->fail("dead_time", "must be well below the PWM period (dead time >= 10 % of the period)");
+    inv.device_drop = t->has("device_drop") ? t->non_negative("device_drop", "V") : 0.0;
+    inv.device_resistance = t->has("device_resistance") ? t->non_negative("device_resistance", "ohm") : 0.0;
+    inv.dc.vdc_nominal = t->has("vdc") ? t->positive("vdc", "V") : 537.0;
+    if (auto d = t->optional_table("dc_link")) {
+      inv.dc.stiff = d->boolean_or("stiff", true);
+      if (d->has("capacitance")) inv.dc.capacitance = d->positive("capacitance", "F");
+      if (d->has("source_resistance")) inv.dc.source_resistance = d->positive("source_resistance", "ohm");
+      inv.dc.rectifier = d->boolean_or("rectifier", true);
+      if (d->has("brake_resistance")) inv.dc.brake_resistance = d->non_negative("brake_resistance", "ohm");
+      if (d->has("brake_on_voltage")) inv.dc.brake_on_voltage = d->positive("brake_on_voltage", "V");
+    }
+  }
+
+  // Sensors.
+  auto& sen = s.plant.sensors;
+  if (auto t = root.optional_table("sensors")) {
+    sen.ideal = t->boolean_or("ideal", false);
+    long long bits = t->integer_or("adc_bits", 12);
+    if (bits < 8 || bits > 16) t->fail("adc_bits", "must be in [8, 16]");
+    sen.adc_bits = static_cast<int>(bits);
+    if (t->has("current_full_scale")) sen.current_full_scale = t->positive("current_full_scale", "A");
+    if (t->has("vdc_full_scale")) sen.vdc_full_scale = t->positive("vdc_full_scale", "V");
+    sen.current_noise_counts = t->has("current_noise_counts") ? t->non_negative("current_noise_counts", "counts") : 0.0;
+    sen.vdc_noise_counts = t->has("vdc_noise_counts") ? t->non_negative("vdc_noise_counts", "counts") : 0.0;
+    if (t->has("current_offset_counts")) {
+      auto v = t->number_array("current_offset_counts");
+      if (v.size() != 3) t->fail("current_offset_counts", "needs three values (phases a, b, c)");
+      for (int k = 0; k < 3; ++k) sen.current[k].offset_counts = v[k];
+    }
+    if (t->has("current_gain_error")) {
+      auto v = t->number_array("current_gain_error");
+      if (v.size() != 3) t->fail("current_gain_error", "needs three values (phases a, b, c)");
+      for (int k = 0; k < 3; ++k) sen.current[k].gain_error = v[k];
+    }
+    long long seed = t->integer_or("noise_seed", 1);
+    sen.noise_seed = static_cast<uint64_t>(seed);
+    long long lines = t->integer_or("encoder_lines", 1024);
+    if (lines < 16 || lines > 16384) t->fail("encoder_lines", "must be in [16, 16384]");
+    sen.encoder_lines = static_cast<int>(lines);
+  }
+  if (sen.vdc_full_scale <= inv.dc.vdc_nominal)
+    root.table("sensors").fail("vdc_full_scale", "must exceed the nominal DC-link voltage");
+
+  // Mechanics and load.
+  if (auto t = root.optional_table("mechanics")) {
+    s.plant.mechanics.imposed_speed = t->boolean_or("imposed_speed", false);
+    s.plant.mechanics.initial_speed = t->number_or("initial_speed", 0.0);
+  }
+  for (const TableView& l : root.array_of_tables("load")) s.plant.mechanics.load.push_back(read_load(l));
+
+  if (auto t = root.optional_table("integrator")) {
+    std::string method = t->string_or("method", "cvode");
+    if (method == "rk4") s.plant.integrator.method = afo::plant::Integrator::rk4;
+    else if (method != "cvode") t->fail("method", "must be \"cvode\" or \"rk4\"");
+    if (t->has("rtol")) s.plant.integrator.rtol = t->in_range("rtol", 1e-12, 1e-2, "-");
+  }
+  if (auto t = root.optional_table("motor_drift")) {
+    s.plant.rs_drift_rel = t->number("rs_rel");
+    s.plant.rs_drift_t0 = t->non_negative("t_start", "s");
+    s.plant.rs_drift_t1 = t->number("t_end");
+    if (!(s.plant.rs_drift_t1 > s.plant.rs_drift_t0)) t->fail("t_end", "must be after t_start");
+  }
+
+  // The firmware's configuration: designed defaults, then what the file says.
+  s.drive = default_drive_config(motor, s.plant);
+  if (mode == "vf") s.drive.mode = afo::fw::kModeVoltsPerHertz;
+  else if (mode == "current") s.drive.mode = afo::fw::kModeCurrent;
+  else if (mode == "sensored") s.drive.mode = afo::fw::kModeSensored;
+  else if (mode == "sensorless") s.drive.mode = afo::fw::kModeSensorless;
+  else sc.fail("mode", "must be one of vf, current, sensored, sensorless");
+
+  if (auto t = root.optional_table("mismatch")) {
+    // The firmware's belief = motor file value x factor.
+    auto factor = [&](const char* key) { return t->has(key) ? t->in_range(key, 0.1, 10.0, "x") : 1.0; };
+    double f_rs = factor("rs"), f_rr = factor("rr"), f_lm = factor("lm");
+    s.drive.motor.rs *= static_cast<float>(f_rs);
+    s.drive.motor.rr *= static_cast<float>(f_rr);
+    // Lm enters Ls and Lr too (the leakages are unchanged).
+    const float dl = s.drive.motor.lm * static_cast<float>(f_lm - 1.0);
+    s.drive.motor.lm += dl;
+    s.drive.motor.ls += dl;
+    s.drive.motor.lr += dl;
+    if (!(s.drive.motor.lm < s.drive.motor.ls)) t->fail("lm", "makes Lm >= Ls");
+  }
+  if (auto t = root.optional_table("control")) {
+    auto& ctl = s.drive.control;
+    if (t->has("current_bandwidth")) ctl.current_bandwidth = static_cast<float>(t->positive("current_bandwidth", "rad/s"));
+    if (t->has("speed_bandwidth")) ctl.speed_bandwidth = static_cast<float>(t->positive("speed_bandwidth", "rad/s"));
+    if (t->has("torque_limit")) ctl.torque_limit = static_cast<float>(t->positive("torque_limit", "N m"));
+    if (t->has("max_accel")) ctl.max_accel = static_cast<float>(t->non_negative("max_accel", "rad/s^2"));
+    if (t->has("magnetise_time")) ctl.magnetise_time = static_cast<float>(t->positive("magnetise_time", "s"));
+    if (t->has("deadtime_compensation")) ctl.deadtime_compensation = t->boolean_or("deadtime_compensation", true);
+    if (t->has("speed_decimation")) {
+      long long d = t->integer("speed_decimation");
+      if (d < 1 || d > 100) t->fail("speed_decimation", "must be in [1, 100]");
+      ctl.speed_decimation = static_cast<int16_t>(d);
+    }
+  }
+  if (auto t = root.optional_table("estimator")) {
+    auto& est = s.drive.estimator;
+    std::string design = t->string_or("gain_design", "stabilised");
+    if (design == "zero") est.gain_design = 0;
+    else if (design == "pole_placement") est.gain_design = 1;
+    else if (design == "stabilised") est.gain_design = 2;
+    else t->fail("gain_design", "must be one of zero, pole_placement, stabilised");
+    if (t->has("pole_factor")) est.pole_factor = static_cast<float>(t->in_range("pole_factor", 1.0, 3.0, "-"));
+    if (t->has("order")) {
+      long long o = t->integer("order");
+      if (o < 1 || o > 4) t->fail("order", "must be 1 (forward Euler) to 4");
+      est.order = static_cast<int16_t>(o);
+    }
+    if (t->has("speed_kp")) est.speed_kp = static_cast<float>(t->non_negative("speed_kp", "rad/s per A/Wb"));
+    if (t->has("speed_ki")) est.speed_ki = static_cast<float>(t->positive("speed_ki", "rad/s^2 per A/Wb"));
+    if (t->has("rs_kp")) est.rs_kp = static_cast<float>(t->non_negative("rs_kp", "ohm"));
+    if (t->has("rs_ki")) est.rs_ki = static_cast<float>(t->non_negative("rs_ki", "ohm/s"));
+    s.rs_adaptation_start = t->number_or("rs_adaptation_start", -1.0);
+  }
+  if (auto t = root.optional_table("mismatch"); t && t->has("rs"))
+    s.drive.estimator.rs_initial_rel = 1.0f;  // the belief already carries the factor
+
+  if (auto t = root.optional_table("speed_reference")) s.speed_reference = read_profile(*t);
+  if (auto t = root.optional_table("current_reference")) {
+    s.id_reference = read_profile(t->table("id"));
+    s.iq_reference = read_profile(t->table("iq"));
+  }
+  s.run_start = sc.number_or("run_start", 0.0);
+  if (auto t = root.optional_table("log")) {
+    long long d = t->integer_or("decimation", 1);
+    if (d < 1 || d > 100000) t->fail("decimation", "must be in [1, 100000]");
+    s.log_decimation = static_cast<int>(d);
+  }
+  doc.reject_unread_keys();
+  return s;
+}
+
+}  // namespace afo::host
