@@ -12,9 +12,9 @@
 // BDF with the dense solver and the analytic Jacobian took more steps (BDF's error constants are
 // larger at equal order) and pays a 7x7 (20x20) LU per setup. Adams was faster at equal accuracy
 // (bench: see README), so it is the default; BDF stays selectable (IntegratorConfig::cvode_method).
-// After each reinit the first step is the last accepted step of the previous segment (clipped to
-// the segment), which avoids CVODE's own initial-step estimation (extra RHS evaluations) and its
-// overly cautious first step.
+// After each reinit CVODE estimates its own first step (IntegratorConfig::init_step = 0). Reusing
+// the last step of the previous segment was measured: one more step per period and a visibly
+// larger error (the order-1 restart step is then accepted at the edge of the error test).
 #include "plant_sim/plant.h"
 
 #include <cvode/cvode.h>
@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -51,7 +52,7 @@ constexpr int kNCore = 7;
 // Root functions (fixed count, inactive ones return 1).
 //  0..2 conducting leg k: s_k i_k;  3..5 blocked leg k (one blocked): e_k - lo_k;
 //  6..8 blocked leg k: hi_k - e_k;  9..14 all blocked, ordered pair (j,k): hi_j - lo_k - (v_j - v_k)
-//  15 rectifier: vdc_nominal - vdc;  16 brake chopper threshold
+//  15 unused;  16 brake chopper threshold
 constexpr int kNRoots = 17;
 
 enum class Sw : uint8_t { avg, upper, lower, off };
@@ -84,7 +85,7 @@ struct Plant::Impl {
   Sw sw[3] = {Sw::lower, Sw::lower, Sw::lower};
   double duty[3] = {0, 0, 0};
   int cond[3] = {1, 1, 1};  // +1 / -1 conducting with that current sign, 0 blocked
-  bool src_on = true, brake_on = false;
+  bool brake_on = false;
   bool imposed = false;
   double seg_mid = 0.0;     // midpoint of the integration segment (step loads)
   double carry[3] = {0, 0, 0};  // turn-on delay carried into the next period [s]
@@ -274,8 +275,9 @@ struct Plant::Impl {
     if (dc.stiff || sine) {
       dx[kVdc] = 0.0;
     } else {
+      // rectifier: the source current only flows into the link (a kink, not a jump: no root)
       isrc = (dc.vdc_nominal - x[kVdc]) / dc.source_resistance;
-      if (dc.rectifier && !src_on) isrc = 0.0;
+      if (dc.rectifier && isrc < 0.0) isrc = 0.0;
       if (brake_on) ibrk = x[kVdc] / dc.brake_resistance;
       dx[kVdc] = (isrc - o.i_inv - ibrk) / dc.capacitance;
     }
@@ -300,7 +302,7 @@ struct Plant::Impl {
   bool any_root_needed() const {
     if (sine) return false;
     const auto& dc = cfg.inverter.dc;
-    if (!dc.stiff && (dc.rectifier || dc.brake_resistance > 0.0)) return true;
+    if (!dc.stiff && dc.brake_resistance > 0.0) return true;
     for (int k = 0; k < 3; ++k) {
       if (sw[k] == Sw::off) return true;
       if ((sw[k] == Sw::upper || sw[k] == Sw::lower) && cfg.inverter.device_drop > 0.0) return true;
@@ -342,7 +344,6 @@ struct Plant::Impl {
     }
     const auto& dc = cfg.inverter.dc;
     if (!dc.stiff) {
-      if (dc.rectifier) g[15] = dc.vdc_nominal - vdc;
       if (dc.brake_resistance > 0.0)
         g[16] = vdc - (brake_on ? dc.brake_on_voltage - dc.brake_hysteresis : dc.brake_on_voltage);
     }
@@ -464,6 +465,13 @@ struct Plant::Impl {
     return 0;
   }
 
+  // CVODE warnings (e.g. a root function that is zero at a restart, which is the normal case for a
+  // current that has just been clamped to zero) are expected here; errors go to stderr.
+  static void cv_err(int code, const char* module, const char* function, char* msg, void*) {
+    if (code == CV_WARNING) return;
+    std::fprintf(stderr, "[%s %s] %s\n", module, function, msg);
+  }
+
   void init_cvode() {
     const auto& ic = cfg.integrator;
     const bool bdf = ic.cvode_method == CvodeMethod::bdf;
@@ -482,6 +490,7 @@ struct Plant::Impl {
     for (int k = kNCore; k < kN; ++k) a[k] = 1e30;
     CVodeSVtolerances(cv, ic.rtol * scale, atol);
     CVodeSetUserData(cv, this);
+    CVodeSetErrHandlerFn(cv, cv_err, nullptr);
     CVodeSetMaxNumSteps(cv, 1000000);
     if (ic.max_order > 0) CVodeSetMaxOrd(cv, ic.max_order);
     if (bdf) {
@@ -512,10 +521,8 @@ struct Plant::Impl {
       set_roots_active();
       CVodeReInit(cv, t, yv);
       ++stats.reinits;
-      double h0 = cfg.integrator.init_step;
-      if (h0 == 0.0) h0 = h_last > 0.0 ? h_last : (tb - t) / 8.0;
-      if (h0 > 0.0) CVodeSetInitStep(cv, std::min(h0, tb - t));
-      else CVodeSetInitStep(cv, 0.0);
+      const double h0 = cfg.integrator.init_step;
+      CVodeSetInitStep(cv, h0 > 0.0 ? std::min(h0, tb - t) : 0.0);
       CVodeSetStopTime(cv, tb);
       double tret = t;
       const int flag = CVode(cv, tb, yv, &tret, CV_NORMAL);
@@ -541,7 +548,6 @@ struct Plant::Impl {
   }
 
   void handle_roots(const int* rf) {
-    if (rf[15]) src_on = !src_on;
     if (rf[16]) brake_on = !brake_on;
     bool leg = false;
     for (int r = 0; r < 15; ++r) leg = leg || rf[r] != 0;

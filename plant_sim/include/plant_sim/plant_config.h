@@ -90,8 +90,8 @@ struct IntegratorConfig {
   double rk4_step = 1e-6;       // [s] fixed step of the reference integrator
   CvodeMethod cvode_method = CvodeMethod::adams;
   int max_order = 0;            // CVodeSetMaxOrd, 0 = CVODE's default (12 Adams, 5 BDF)
-  double init_step = 0.0;       // [s] first step after every reinit; 0 = use the last step size
-                                // of the previous segment (clipped to the segment), < 0 = CVODE's own estimate
+  double init_step = 0.0;       // [s] first step after every reinit (clipped to the segment);
+                                // 0 = CVODE's own estimate (default, measured best)
 };
 
 struct PlantConfig {
