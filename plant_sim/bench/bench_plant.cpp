@@ -1,11 +1,14 @@
 // Plant benchmark (not a test): simulated seconds per wall second for 2 s of representative
-// operation: the paper motor running at about 100 rad/s, sinusoidal duties (V/f, 10 kHz PWM),
-// stiff DC link. Prints CVODE steps, RHS evaluations and reinits per control period.
+// operation: the paper motor running at about 100 rad/s (viscous load), sinusoidal duties (V/f,
+// 10 kHz PWM), stiff DC link, after 0.5 s of run-up. Prints CVODE steps, RHS evaluations and
+// reinits per control period, and the largest deviation of current and speed from a reference run
+// (CVODE, rtol 1e-11) sampled at every period end.
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "config/motor_params.h"
 #include "plant_sim/plant.h"
@@ -13,16 +16,24 @@
 using namespace afo::plant;
 
 namespace {
+constexpr double kPi = 3.14159265358979323846;
+
 struct Case {
   std::string name;
   InverterModel model;
-  CvodeMethod method;
   Integrator integ;
-  double dead_time;
+  CvodeMethod method;
   double rtol;
+  double rk4_step;
+  double dead_time;
 };
 
-void run(const Case& c) {
+struct Result {
+  double speedup, us_per_period, steps, rhs, reinits;
+  std::vector<double> ia, om;
+};
+
+Result run(const Case& c) {
   PlantConfig cfg;
   cfg.motor = afo::cfg::paper_motor();
   cfg.inverter.model = c.model;
@@ -30,43 +41,79 @@ void run(const Case& c) {
   cfg.integrator.method = c.integ;
   cfg.integrator.cvode_method = c.method;
   cfg.integrator.rtol = c.rtol;
-  cfg.integrator.rk4_step = 25e-6;
+  cfg.integrator.atol_current = cfg.integrator.atol_flux = 0.1 * c.rtol;
+  cfg.integrator.atol_speed = c.rtol;
+  cfg.integrator.rk4_step = c.rk4_step;
   cfg.mechanics.load.push_back({LoadTerm::Kind::viscous, 0.0, 0.0, 0.0, 0.005, 0.05});
   Plant p(cfg);
   const double T = p.period();
-  const double we = 2.0 * 103.0;                   // electrical [rad/s]: ~100 rad/s mech with slip
-  const double vph = 310.27 * we / (2.0 * M_PI * 50.0) + 15.0;  // V/f with a little boost
+  const double we = 2.0 * 103.0;  // electrical [rad/s]: ~100 rad/s mech with slip
+  const double vph = std::sqrt(2.0 / 3.0) * 380.0 * we / (2.0 * kPi * 50.0) + 15.0;  // V/f + boost
   const double m = vph / (cfg.inverter.dc.vdc_nominal / 2.0);
   double th = 0.0;
+  std::array<double, 3> d{};
   auto step = [&]() {
-    std::array<double, 3> d;
-    for (int k = 0; k < 3; ++k) d[k] = 0.5 + 0.5 * m * std::cos(th - 2.0 * M_PI * k / 3.0);
+    for (int k = 0; k < 3; ++k) d[k] = 0.5 + 0.5 * m * std::cos(th - 2.0 * kPi * k / 3.0);
     p.advance(d, true);
     th += we * T;
   };
-  const int warm = static_cast<int>(0.5 / T), n = static_cast<int>(2.0 / T);
+  const int warm = static_cast<int>(std::lround(0.5 / T)), n = static_cast<int>(std::lround(2.0 / T));
   for (int k = 0; k < warm; ++k) step();
+  Result r;
+  r.ia.resize(static_cast<size_t>(n));
+  r.om.resize(static_cast<size_t>(n));
   const PlantStats s0 = p.stats();
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < n; ++k) step();
+  for (int k = 0; k < n; ++k) {
+    step();
+    r.ia[static_cast<size_t>(k)] = p.truth().i_alpha;
+    r.om[static_cast<size_t>(k)] = p.truth().omega_m;
+  }
   const auto t1 = std::chrono::steady_clock::now();
   const PlantStats s1 = p.stats();
   const double wall = std::chrono::duration<double>(t1 - t0).count();
   const double per = static_cast<double>(s1.periods - s0.periods);
-  std::printf("%-34s %8.1f x real time  %6.2f us/period  steps/period %6.2f  rhs/period %6.2f  reinits/period %5.2f  omega %.2f rad/s\n",
-              c.name.c_str(), 2.0 / wall, wall / per * 1e6, static_cast<double>(s1.solver_steps - s0.solver_steps) / per,
-              static_cast<double>(s1.rhs_evals - s0.rhs_evals) / per, static_cast<double>(s1.reinits - s0.reinits) / per, p.truth().omega_m);
+  r.speedup = 2.0 / wall;
+  r.us_per_period = wall / per * 1e6;
+  r.steps = static_cast<double>(s1.solver_steps - s0.solver_steps) / per;
+  r.rhs = static_cast<double>(s1.rhs_evals - s0.rhs_evals) / per;
+  r.reinits = static_cast<double>(s1.reinits - s0.reinits) / per;
+  return r;
+}
+
+void report(const Case& c, const Result& ref) {
+  const Result r = run(c);
+  double ei = 0.0, ew = 0.0;
+  for (size_t k = 0; k < r.ia.size(); ++k) {
+    ei = std::max(ei, std::fabs(r.ia[k] - ref.ia[k]));
+    ew = std::max(ew, std::fabs(r.om[k] - ref.om[k]));
+  }
+  std::printf("%-40s %7.1f x  %6.2f us/period  steps %6.2f  rhs %6.2f  reinits %5.2f  max|di| %.1e A  max|dw| %.1e rad/s\n",
+              c.name.c_str(), r.speedup, r.us_per_period, r.steps, r.rhs, r.reinits, ei, ew);
 }
 }  // namespace
 
 int main() {
-  std::printf("plant benchmark: paper motor, ~100 rad/s, sinusoidal duties at 10 kHz, 2 s simulated\n");
-  run({"averaged, CVODE Adams (default)", InverterModel::averaged, CvodeMethod::adams, Integrator::cvode, 0.0, 1e-6});
-  run({"averaged, CVODE BDF + dense Jac", InverterModel::averaged, CvodeMethod::bdf, Integrator::cvode, 0.0, 1e-6});
-  run({"averaged, CVODE Adams rtol 1e-4", InverterModel::averaged, CvodeMethod::adams, Integrator::cvode, 0.0, 1e-4});
-  run({"averaged, RK4 25 us", InverterModel::averaged, CvodeMethod::adams, Integrator::rk4, 0.0, 1e-6});
-  run({"switching, CVODE Adams", InverterModel::switching, CvodeMethod::adams, Integrator::cvode, 0.0, 1e-6});
-  run({"switching 1us dead time, Adams", InverterModel::switching, CvodeMethod::adams, Integrator::cvode, 1e-6, 1e-6});
-  run({"switching, CVODE BDF + dense Jac", InverterModel::switching, CvodeMethod::bdf, Integrator::cvode, 0.0, 1e-6});
+  std::printf("plant benchmark: paper motor at ~100 rad/s, sinusoidal duties, 10 kHz, 2 s simulated (per control period figures)\n");
+  const auto A = InverterModel::averaged, S = InverterModel::switching;
+  const auto CV = Integrator::cvode, RK = Integrator::rk4;
+  const auto AD = CvodeMethod::adams, BDF = CvodeMethod::bdf;
+  const Result ref_a = run({"ref", A, CV, AD, 1e-11, 0, 0});
+  const Result ref_s = run({"ref", S, CV, AD, 1e-11, 0, 0});
+  std::printf("averaged inverter (reference: CVODE Adams rtol 1e-11, %.1f x):\n", ref_a.speedup);
+  report({"CVODE Adams rtol 1e-6 (default)", A, CV, AD, 1e-6, 0, 0}, ref_a);
+  report({"CVODE Adams rtol 1e-5", A, CV, AD, 1e-5, 0, 0}, ref_a);
+  report({"CVODE Adams rtol 1e-4", A, CV, AD, 1e-4, 0, 0}, ref_a);
+  report({"CVODE BDF + dense analytic Jac rtol 1e-6", A, CV, BDF, 1e-6, 0, 0}, ref_a);
+  report({"RK4 h = 25 us (T/4)", A, RK, AD, 1e-6, 25e-6, 0}, ref_a);
+  report({"RK4 h = 50 us (T/2)", A, RK, AD, 1e-6, 50e-6, 0}, ref_a);
+  report({"RK4 h = 100 us (T)", A, RK, AD, 1e-6, 100e-6, 0}, ref_a);
+  std::printf("switching inverter, no dead time (reference: CVODE Adams rtol 1e-11, %.1f x):\n", ref_s.speedup);
+  report({"CVODE Adams rtol 1e-6 (default)", S, CV, AD, 1e-6, 0, 0}, ref_s);
+  report({"CVODE Adams rtol 1e-4", S, CV, AD, 1e-4, 0, 0}, ref_s);
+  report({"CVODE BDF + dense analytic Jac rtol 1e-6", S, CV, BDF, 1e-6, 0, 0}, ref_s);
+  report({"RK4 h = 5 us", S, RK, AD, 1e-6, 5e-6, 0}, ref_s);
+  std::printf("switching inverter, 1 us dead time (vs the no-dead-time reference: shows the dead-time effect):\n");
+  report({"CVODE Adams rtol 1e-6, dead time 1 us", S, CV, AD, 1e-6, 0, 1e-6}, ref_s);
   return 0;
 }

@@ -194,6 +194,32 @@ TEST(Integrator, CvodeAgreesWithRk4OnDirectOnLineStart) {
   EXPECT_LT(t.second, 1e-6);
 }
 
+TEST(Integrator, Rk4AtQuarterPeriodMatchesCvodeWithAveragedInverter) {
+  // The fast path measured by afo_bench_plant: averaged inverter, RK4 with 4 steps per period.
+  PlantConfig cfg = paper_config();
+  cfg.mechanics.load.push_back({LoadTerm::Kind::viscous, 0.0, 0.0, 0.0, 5e-3, 0.05});
+  cfg.integrator.rtol = 1e-10;
+  cfg.integrator.atol_current = cfg.integrator.atol_flux = 1e-11;
+  PlantConfig cr = cfg;
+  cr.integrator.method = Integrator::rk4;
+  cr.integrator.rk4_step = 25e-6;
+  Plant a(cfg), b(cr);
+  const double we = 2.0 * 103.0, T = a.period();
+  double th = 0.0, ei = 0.0, ew = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const auto d = sine_duties(th, 0.55);
+    a.advance(d, true);
+    b.advance(d, true);
+    th += we * T;
+    ei = std::max({ei, std::fabs(a.truth().i_alpha - b.truth().i_alpha), std::fabs(a.truth().i_beta - b.truth().i_beta)});
+    ew = std::max(ew, std::fabs(a.truth().omega_m - b.truth().omega_m));
+  }
+  std::printf("averaged inverter, RK4 (25 us) vs CVODE (rtol 1e-10), 0.3 s start-up: max |di| %.2e A, max |dw| %.2e rad/s\n",
+              ei, ew);
+  EXPECT_LT(ei, 1e-6);
+  EXPECT_LT(ew, 1e-5);
+}
+
 // ---------------------------------------------------------------------------------------- T4 --
 TEST(DirectOnLine, ReachesNoLoadSpeedAndCurrent) {
   PlantConfig cfg = paper_config();
