@@ -90,10 +90,15 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.magnetise_steps = static_cast<int32_t>(c.control.magnetise_time / h);
   p.speed_decimation = c.control.speed_decimation > 0 ? c.control.speed_decimation : 1;
 
-  // Current loop: IMC design kp = alpha_c L_sigma, ki = alpha_c R_sigma (docs/control.md).
+  // Current loop: IMC design kp = a L_sigma, ki = a R_sigma (docs/control.md). The loop has a
+  // delay of 1.5 h (one period of computation, half a period of PWM averaging), which turns the
+  // ideal response a/(s + a) into about e^{-1.5 h s} a/(s + a): a time constant of 1/a + 1.5 h.
+  // Designing with a = alpha_c / (1 - 1.5 h alpha_c) keeps the stated bandwidth alpha_c.
   const float z_to_pu = 1.0f / b.impedance;
-  p.current.pi.kp = T(c.control.current_bandwidth * l_sigma * z_to_pu);
-  p.current.pi.ki_step = T(c.control.current_bandwidth * r_sigma * z_to_pu * h);
+  const float delay = 1.5f * h;
+  const float a_c = c.control.current_bandwidth / (1.0f - delay * c.control.current_bandwidth);
+  p.current.pi.kp = T(a_c * l_sigma * z_to_pu);
+  p.current.pi.ki_step = T(a_c * r_sigma * z_to_pu * h);
   p.current.x_sigma = T(b.speed * l_sigma * z_to_pu);
   p.current.lm_over_lr = T(m.lm / m.lr);
 

@@ -1,0 +1,47 @@
+# Thin entry points; CMake does the building (see README.md).
+#   make demo   installs missing Debian packages (as root), builds, runs the default scenario
+#   make test   the same set-up, then every test through CTest
+#   make bench  benchmarks (not part of make test)
+DEB_PACKAGES := cmake make g++ libeigen3-dev libsundials-dev libtomlplusplus-dev libcli11-dev \
+                libgtest-dev python3-matplotlib python3-numpy
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+PRESET ?= release
+
+.PHONY: deps configure build demo test test-asan bench clean
+
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = "0" ]; then \
+	    echo "installing Debian packages:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	  else \
+	    echo "Missing Debian packages. Install them with:"; \
+	    echo "  sudo apt-get install -y --no-install-recommends$$missing"; \
+	    exit 1; \
+	  fi; \
+	fi
+
+configure: deps
+	@cmake --preset $(PRESET) > build-configure.log 2>&1 || (cat build-configure.log; exit 1)
+	@rm -f build-configure.log
+
+build: configure
+	cmake --build --preset $(PRESET) -j$(JOBS)
+
+demo: build
+	./build/$(PRESET)/tools/afodrive-hil scenarios/default.toml --out out
+
+test: build
+	ctest --preset $(PRESET) -j$(JOBS)
+
+test-asan:
+	$(MAKE) test PRESET=asan
+
+bench: build
+	./build/$(PRESET)/tools/afodrive-bench
+
+clean:
+	rm -rf build out
