@@ -1,0 +1,290 @@
+#ifndef AFODRIVE_NUMERIC_FIXED_H
+#define AFODRIVE_NUMERIC_FIXED_H
+// Q-format fixed-point scalar with the semantics of TI's IQmath, for the fixed-point build of the
+// firmware math (numeric/scalar.h is the float backend; this header provides the same overloads).
+//
+// Representation: Fixed<Q> holds an int32_t `raw`; the value is raw / 2^Q. The firmware uses
+// Fixed<24> (IQmath's default GLOBAL_Q = 24): range [-128, 128), resolution 2^-24 = 6.0e-8.
+// Every firmware signal is per unit, O(1), so Q24 keeps seven octaves of headroom above 1 pu for
+// intermediate products (|x y| < 128) and 24 bits below it. Constants above 128 (a time constant
+// over the step, counts) or far below 2^-24 relative precision need another Q or a rescaling; see
+// hal/cortex_m/README.md for the list of what the firmware would need.
+//
+// Semantics, as IQmath on the C28x:
+//   a + b, a - b, -a     wrap modulo 2^32 (two's complement), computed through uint32_t, so no
+//                        signed overflow (which would be undefined behaviour) ever happens.
+//   a * b                ((int64) a * b) >> Q: truncating toward minus infinity (arithmetic shift,
+//                        as _IQmpy), low 32 bits kept (wraps on overflow).
+//   a / b, div(a, b)     (a * 2^Q) / b truncated toward zero (as _IQdiv), saturated to the range;
+//                        b == 0 gives the range limit with the sign of a (max for a == 0).
+//   Fixed<Q>(float)      explicit, truncating toward zero (as the _IQ() macro), saturating to the
+//                        range; NaN gives 0.
+//   sat_add, sat_sub, sat_mul, saturate(x, lo, hi)   the explicit saturating operations
+//                        (_IQsat is saturate with the limits swapped in order).
+//   abs                  saturates: abs(min) = max (the C28x ABS instruction with OVM set).
+//   sqrt                 floor(sqrt(x)) to the last bit (digit-by-digit integer root); x <= 0 -> 0.
+//   sin, cos             angle in radians Q, any representable value; odd polynomial of degree 11
+//                        on the quarter wave, evaluated in Q30; error < 1 LSB (Q24: 0.76 LSB measured
+//                        over [-128, 128), tests/numeric/test_fixed.cpp).
+//   atan2(y, x)          radians in [-pi, pi]; octant reduction, one Q30 division, odd polynomial
+//                        of degree 11 on [-tan(pi/8), tan(pi/8)]; atan2(0, 0) = 0; Q <= 29; error < 1 LSB
+//                        (Q24: 0.56 LSB measured).
+// No float arithmetic is used except in the two conversions (constructor and to_float).
+//
+// Implementation-defined behaviour relied on (true for GCC, Clang and TI cl2000, checked below):
+// >> of a negative integer is an arithmetic shift.
+#include <stdint.h>
+
+#include "numeric/compile_assert.h"
+
+namespace afo {
+namespace num {
+
+namespace fixed_detail {
+
+AFO_COMPILE_ASSERT((-1 >> 1) == -1, arithmetic_right_shift);
+AFO_COMPILE_ASSERT(sizeof(int32_t) == 4 && sizeof(int64_t) == 8, fixed_storage_sizes);
+
+// uint32_t -> int32_t modulo 2^32 without implementation-defined conversion.
+inline int32_t wrap(uint32_t u) {
+  return u < 0x80000000u ? static_cast<int32_t>(u) : -static_cast<int32_t>(~u) - 1;
+}
+inline int32_t wrap64(int64_t v) { return wrap(static_cast<uint32_t>(static_cast<uint64_t>(v))); }
+inline uint32_t magnitude(int32_t v) {
+  return v < 0 ? 0u - static_cast<uint32_t>(v) : static_cast<uint32_t>(v);
+}
+inline int32_t saturate64(int64_t v) {
+  const int64_t hi = 2147483647;
+  const int64_t lo = -hi - 1;
+  return v > hi ? static_cast<int32_t>(hi) : (v < lo ? static_cast<int32_t>(lo) : static_cast<int32_t>(v));
+}
+// Signed magnitude -> int32_t with saturation.
+inline int32_t signed_saturate(bool negative, uint64_t m) {
+  if (negative) return m >= 0x80000000u ? -2147483647 - 1 : -static_cast<int32_t>(m);
+  return m > 0x7FFFFFFFu ? 2147483647 : static_cast<int32_t>(m);
+}
+// v / 2^n rounded to nearest (ties up), n in [0, 31].
+inline int32_t round_shift(int32_t v, int n) {
+  if (n <= 0) return v;
+  return wrap64((static_cast<int64_t>(v) + (static_cast<int64_t>(1) << (n - 1))) >> n);
+}
+// floor(sqrt(v)), exact, digit by digit.
+inline uint64_t isqrt64(uint64_t v) {
+  uint64_t rem = v, root = 0;
+  uint64_t bit = static_cast<uint64_t>(1) << 62;
+  while (bit > rem) bit >>= 2;
+  while (bit != 0) {
+    if (rem >= root + bit) {
+      rem -= root + bit;
+      root = (root >> 1) + bit;
+    } else {
+      root >>= 1;
+    }
+    bit >>= 2;
+  }
+  return root;
+}
+// Q30 helpers for the function kernels.
+inline int32_t mul_q30(int32_t a, int32_t b) { return wrap64((static_cast<int64_t>(a) * b) >> 30); }
+// sin(pi/2 u) for u in [0, 1] (Q30), result in Q30. Odd minimax polynomial, |error| < 1.4e-11.
+inline int32_t sin_quarter_q30(int32_t u) {
+  const int32_t z = mul_q30(u, u);
+  int32_t p = -3670;
+  p = 172032 + mul_q30(p, z);
+  p = -5026852 + mul_q30(p, z);
+  p = 85569264 + mul_q30(p, z);
+  p = -693598663 + mul_q30(p, z);
+  p = 1686629713 + mul_q30(p, z);
+  return mul_q30(p, u);
+}
+// atan(r) for |r| <= tan(pi/8) (Q30), result in Q30. Odd minimax polynomial, |error| < 1.2e-10.
+inline int32_t atan_q30(int32_t r) {
+  const int32_t z = mul_q30(r, r);
+  int32_t p = -62682819;
+  p = 112534556 + mul_q30(p, z);
+  p = -152730767 + mul_q30(p, z);
+  p = 214716401 + mul_q30(p, z);
+  p = -357913273 + mul_q30(p, z);
+  p = 1073741820 + mul_q30(p, z);
+  return mul_q30(p, r);
+}
+// Radians in Q -> binary angle (2^32 per turn), floor. 2734261102 = round(2^34 / (2 pi)); the
+// product stays below 2^63 for any int32 input.
+template <int Q>
+inline uint32_t turns(int32_t theta_raw) {
+  const int64_t k = static_cast<int64_t>(2734261102u);
+  return static_cast<uint32_t>(static_cast<uint64_t>((static_cast<int64_t>(theta_raw) * k) >> (Q + 2)));
+}
+// sin and cos of a binary angle, Q30.
+inline void sin_cos_q30(uint32_t t, int32_t& s, int32_t& c) {
+  const uint32_t quadrant = t >> 30;
+  const int32_t u = static_cast<int32_t>(t & 0x3FFFFFFFu);          // Q30 fraction of the quarter
+  const int32_t a = sin_quarter_q30(u);                             // sin(pi/2 u)
+  const int32_t b = sin_quarter_q30(0x40000000 - u);                // cos(pi/2 u)
+  switch (quadrant) {
+    case 0: s = a; c = b; break;
+    case 1: s = b; c = -a; break;
+    case 2: s = -a; c = -b; break;
+    default: s = -b; c = a; break;
+  }
+}
+
+}  // namespace fixed_detail
+
+template <int Q>
+class Fixed {
+  AFO_COMPILE_ASSERT(Q >= 1 && Q <= 30, q_in_1_to_30);
+
+ public:
+  enum { kQ = Q };
+
+  Fixed() : raw_(0) {}
+  // Truncates toward zero and saturates (the _IQ() macro, made safe); NaN -> 0.
+  explicit Fixed(float x) : raw_(from_float(x)) {}
+
+  static Fixed from_raw(int32_t r) {
+    Fixed f;
+    f.raw_ = r;
+    return f;
+  }
+  static Fixed max() { return from_raw(2147483647); }
+  static Fixed min() { return from_raw(-2147483647 - 1); }
+  static Fixed lsb() { return from_raw(1); }
+
+  int32_t raw() const { return raw_; }
+  float to_float() const { return static_cast<float>(raw_) * (1.0f / static_cast<float>(static_cast<int32_t>(1) << Q)); }
+
+  Fixed operator-() const { return from_raw(fixed_detail::wrap(0u - static_cast<uint32_t>(raw_))); }
+  Fixed operator+(Fixed b) const {
+    return from_raw(fixed_detail::wrap(static_cast<uint32_t>(raw_) + static_cast<uint32_t>(b.raw_)));
+  }
+  Fixed operator-(Fixed b) const {
+    return from_raw(fixed_detail::wrap(static_cast<uint32_t>(raw_) - static_cast<uint32_t>(b.raw_)));
+  }
+  Fixed operator*(Fixed b) const {
+    return from_raw(fixed_detail::wrap64((static_cast<int64_t>(raw_) * b.raw_) >> Q));
+  }
+  Fixed operator/(Fixed b) const {
+    if (b.raw_ == 0) return raw_ < 0 ? min() : max();
+    const bool negative = (raw_ < 0) != (b.raw_ < 0);
+    const uint64_t n = static_cast<uint64_t>(fixed_detail::magnitude(raw_)) << Q;
+    return from_raw(fixed_detail::signed_saturate(negative, n / fixed_detail::magnitude(b.raw_)));
+  }
+  Fixed& operator+=(Fixed b) { return *this = *this + b; }
+  Fixed& operator-=(Fixed b) { return *this = *this - b; }
+  Fixed& operator*=(Fixed b) { return *this = *this * b; }
+  Fixed& operator/=(Fixed b) { return *this = *this / b; }
+
+  bool operator==(Fixed b) const { return raw_ == b.raw_; }
+  bool operator!=(Fixed b) const { return raw_ != b.raw_; }
+  bool operator<(Fixed b) const { return raw_ < b.raw_; }
+  bool operator<=(Fixed b) const { return raw_ <= b.raw_; }
+  bool operator>(Fixed b) const { return raw_ > b.raw_; }
+  bool operator>=(Fixed b) const { return raw_ >= b.raw_; }
+
+ private:
+  static int32_t from_float(float x) {
+    const float scaled = x * static_cast<float>(static_cast<int32_t>(1) << Q);  // exact: power of two
+    if (!(scaled == scaled)) return 0;
+    if (scaled >= 2147483648.0f) return 2147483647;
+    if (scaled <= -2147483648.0f) return -2147483647 - 1;
+    return static_cast<int32_t>(scaled);
+  }
+  int32_t raw_;
+};
+
+// --- explicit saturating operations ------------------------------------------------------------
+template <int Q>
+inline Fixed<Q> sat_add(Fixed<Q> a, Fixed<Q> b) {
+  return Fixed<Q>::from_raw(fixed_detail::saturate64(static_cast<int64_t>(a.raw()) + b.raw()));
+}
+template <int Q>
+inline Fixed<Q> sat_sub(Fixed<Q> a, Fixed<Q> b) {
+  return Fixed<Q>::from_raw(fixed_detail::saturate64(static_cast<int64_t>(a.raw()) - b.raw()));
+}
+template <int Q>
+inline Fixed<Q> sat_mul(Fixed<Q> a, Fixed<Q> b) {
+  return Fixed<Q>::from_raw(fixed_detail::saturate64((static_cast<int64_t>(a.raw()) * b.raw()) >> Q));
+}
+// x limited to [lo, hi] (IQmath's _IQsat(x, hi, lo)).
+template <int Q>
+inline Fixed<Q> saturate(Fixed<Q> x, Fixed<Q> lo, Fixed<Q> hi) {
+  return x < lo ? lo : (hi < x ? hi : x);
+}
+// Conversion between Q formats: truncating toward minus infinity when losing bits, saturating
+// when the range shrinks.
+template <int QOut, int QIn>
+inline Fixed<QOut> q_convert(Fixed<QIn> x) {
+  const int64_t v = static_cast<int64_t>(x.raw());
+  if (QOut >= QIn) return Fixed<QOut>::from_raw(fixed_detail::saturate64(v * (static_cast<int64_t>(1) << (QOut >= QIn ? QOut - QIn : 0))));
+  return Fixed<QOut>::from_raw(fixed_detail::saturate64(v >> (QIn > QOut ? QIn - QOut : 0)));
+}
+
+// --- the scalar.h overload set -----------------------------------------------------------------
+template <int Q>
+inline float to_float(Fixed<Q> x) {
+  return x.to_float();
+}
+template <int Q>
+inline bool is_finite(Fixed<Q>) {
+  return true;  // every bit pattern is a number; saturation and wrap are the failure modes
+}
+template <int Q>
+inline Fixed<Q> abs(Fixed<Q> x) {
+  if (x.raw() >= 0) return x;
+  return x == Fixed<Q>::min() ? Fixed<Q>::max() : -x;
+}
+template <int Q>
+inline Fixed<Q> div(Fixed<Q> num, Fixed<Q> den) {
+  return num / den;
+}
+template <int Q>
+inline Fixed<Q> sqrt(Fixed<Q> x) {
+  if (x.raw() <= 0) return Fixed<Q>();
+  const uint64_t v = static_cast<uint64_t>(static_cast<uint32_t>(x.raw())) << Q;
+  return Fixed<Q>::from_raw(static_cast<int32_t>(fixed_detail::isqrt64(v)));
+}
+template <int Q>
+inline Fixed<Q> sin(Fixed<Q> theta) {
+  int32_t s, c;
+  fixed_detail::sin_cos_q30(fixed_detail::turns<Q>(theta.raw()), s, c);
+  return Fixed<Q>::from_raw(fixed_detail::round_shift(s, 30 - Q));
+}
+template <int Q>
+inline Fixed<Q> cos(Fixed<Q> theta) {
+  int32_t s, c;
+  fixed_detail::sin_cos_q30(fixed_detail::turns<Q>(theta.raw()), s, c);
+  return Fixed<Q>::from_raw(fixed_detail::round_shift(c, 30 - Q));
+}
+template <int Q>
+inline Fixed<Q> atan2(Fixed<Q> y, Fixed<Q> x) {
+  (void)sizeof(char[Q <= 29 ? 1 : -1]);  // pi must be representable
+  const uint32_t ax = fixed_detail::magnitude(x.raw());
+  const uint32_t ay = fixed_detail::magnitude(y.raw());
+  const bool swapped = ay > ax;
+  const uint32_t lo = swapped ? ax : ay;
+  const uint32_t hi = swapped ? ay : ax;
+  if (hi == 0) return Fixed<Q>();
+  // angle of (hi, lo) in [0, pi/4], Q29
+  int32_t angle;
+  const uint64_t tan_pi8_q32 = 1779033704u;
+  if (static_cast<uint64_t>(lo) << 32 > tan_pi8_q32 * hi) {
+    // atan(lo/hi) = pi/4 + atan((lo - hi)/(lo + hi)), the argument in [-tan(pi/8), 0]
+    const uint64_t n = static_cast<uint64_t>(hi - lo) << 30;
+    const uint64_t d = static_cast<uint64_t>(hi) + lo;
+    const int32_t r = -static_cast<int32_t>(n / d);
+    angle = 421657428 + (fixed_detail::atan_q30(r) >> 1);
+  } else {
+    const int32_t r = static_cast<int32_t>((static_cast<uint64_t>(lo) << 30) / hi);
+    angle = fixed_detail::atan_q30(r) >> 1;
+  }
+  if (swapped) angle = 843314857 - angle;         // pi/2 - angle
+  if (x.raw() < 0) angle = 1686629713 - angle;    // pi - angle
+  if (y.raw() < 0) angle = -angle;
+  return Fixed<Q>::from_raw(fixed_detail::round_shift(angle, 29 - Q));
+}
+
+}  // namespace num
+}  // namespace afo
+
+#endif
