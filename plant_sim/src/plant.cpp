@@ -44,10 +44,12 @@ constexpr double kU[3][2] = {{1.0, 0.0}, {-0.5, 0.5 * kSqrt3}, {-0.5, -0.5 * kSq
 // the error test (huge absolute tolerance).
 enum Idx : int {
   kIA = 0, kIB, kPA, kPB, kOm, kTh, kVdc,
-  kQIn, kQCu, kQMech, kQFric, kQLoad, kQDc, kQDev, kQSrc, kQBrake, kQVa, kQVb, kQIa, kQIb,
+  kQVa, kQVb, kQIa, kQIb,  // period averages of v and i (always integrated)
+  kQIn, kQCu, kQMech, kQFric, kQLoad, kQDc, kQDev, kQSrc, kQBrake,  // energy ledger (optional)
   kN
 };
 constexpr int kNCore = 7;
+constexpr int kNNoLedger = kQIb + 1;
 
 // Root functions (fixed count, inactive ones return 1).
 //  0..2 conducting leg k: s_k i_k;  3..5 blocked leg k (one blocked): e_k - lo_k;
@@ -94,8 +96,16 @@ struct Plant::Impl {
   bool need_resolve = true;
   // state
   double t = 0.0;
-  N_Vector yv = nullptr;
-  double* y = nullptr;
+  // The state buffer always has kN entries (the RK4 path integrates all of them). CVODE integrates
+  // the first n_cv: the core and the period averages, plus the energy ledger only when it is
+  // asked for (IntegratorConfig::energy_ledger). Every N_Vector operation of the solver is a loop
+  // over n_cv, and the WRMS norm was the largest single cost of a period.
+  double ybuf[kN] = {};
+  int n_cv = kN;
+  N_Vector yv = nullptr;  // wraps ybuf[0 .. n_cv)
+  double* y = ybuf;
+  double h_first = 0.0;   // CVODE's first step after the previous restart, reused
+  bool reuse_first_step = false;  // only for the inverter's period-by-period restarts
   // CVODE
   SUNContext ctx = nullptr;
   void* cv = nullptr;
@@ -141,8 +151,8 @@ struct Plant::Impl {
     std::sort(breakpoints.begin(), breakpoints.end());
 
     if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("plant: SUNContext_Create");
-    yv = N_VNew_Serial(kN, ctx);
-    y = N_VGetArrayPointer(yv);
+    n_cv = cfg.integrator.energy_ledger ? kN : kNNoLedger;
+    yv = N_VMake_Serial(n_cv, ybuf, ctx);
     for (int k = 0; k < kN; ++k) y[k] = 0.0;
     y[kOm] = cfg.mechanics.initial_speed;
     y[kVdc] = cfg.inverter.dc.vdc_nominal;
@@ -422,8 +432,13 @@ struct Plant::Impl {
   }
 
   // ------------------------------------------------------------------------------ CVODE glue --
+  // rhs() reads only the core states and writes all kN derivatives; CVODE takes the first n_cv.
   static int cv_rhs(sunrealtype tt, N_Vector yy, N_Vector yd, void* ud) {
-    static_cast<Impl*>(ud)->rhs(tt, N_VGetArrayPointer(yy), N_VGetArrayPointer(yd));
+    Impl& s = *static_cast<Impl*>(ud);
+    double dx[kN];
+    s.rhs(tt, N_VGetArrayPointer(yy), dx);
+    double* out = N_VGetArrayPointer(yd);
+    for (int k = 0; k < s.n_cv; ++k) out[k] = dx[k];
     return 0;
   }
   static int cv_root(sunrealtype tt, N_Vector yy, sunrealtype* g, void* ud) {
@@ -477,24 +492,25 @@ struct Plant::Impl {
     const bool bdf = ic.cvode_method == CvodeMethod::bdf;
     cv = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx);
     if (!cv) throw std::runtime_error("plant: CVodeCreate");
+    N_VEnableFusedOps_Serial(yv, SUNTRUE);  // fewer, fused vector operations per step
     CVodeInit(cv, cv_rhs, t, yv);
     // CVODE's WRMS norm runs over all kN components; the ledger components have a huge atol and
     // contribute ~0, which would loosen the test on the core by sqrt(kN/kNCore). Scale back.
-    const double scale = std::sqrt(static_cast<double>(kNCore) / kN);
-    atol = N_VNew_Serial(kN, ctx);
+    const double scale = std::sqrt(static_cast<double>(kNCore) / n_cv);
+    atol = N_VNew_Serial(n_cv, ctx);
     double* a = N_VGetArrayPointer(atol);
     a[kIA] = a[kIB] = ic.atol_current * scale;
     a[kPA] = a[kPB] = ic.atol_flux * scale;
     a[kOm] = a[kTh] = ic.atol_speed * scale;
     a[kVdc] = 1e-5 * scale;
-    for (int k = kNCore; k < kN; ++k) a[k] = 1e30;
+    for (int k = kNCore; k < n_cv; ++k) a[k] = 1e30;
     CVodeSVtolerances(cv, ic.rtol * scale, atol);
     CVodeSetUserData(cv, this);
     CVodeSetErrHandlerFn(cv, cv_err, nullptr);
     CVodeSetMaxNumSteps(cv, 1000000);
     if (ic.max_order > 0) CVodeSetMaxOrd(cv, ic.max_order);
     if (bdf) {
-      A = SUNDenseMatrix(kN, kN, ctx);
+      A = SUNDenseMatrix(n_cv, n_cv, ctx);
       LS = SUNLinSol_Dense(yv, A, ctx);
       CVodeSetLinearSolver(cv, LS, A);
       CVodeSetJacFn(cv, cv_jac);
@@ -521,11 +537,18 @@ struct Plant::Impl {
       set_roots_active();
       CVodeReInit(cv, t, yv);
       ++stats.reinits;
-      const double h0 = cfg.integrator.init_step;
+      // First step: the configured one, else the one CVODE chose at the previous restart (the
+      // restarts are alike period after period); CVODE's own estimate costs several RHS
+      // evaluations and norms per restart.
+      const double h0 = cfg.integrator.init_step > 0.0 ? cfg.integrator.init_step : (reuse_first_step ? h_first : 0.0);
       CVodeSetInitStep(cv, h0 > 0.0 ? std::min(h0, tb - t) : 0.0);
       CVodeSetStopTime(cv, tb);
       double tret = t;
       const int flag = CVode(cv, tb, yv, &tret, CV_NORMAL);
+      double h_init = 0.0;
+      if (flag >= 0 && CVodeGetActualInitStep(cv, &h_init) == CV_SUCCESS && h_init > 0.0 &&
+          h_init < 0.999 * (tb - t))
+        h_first = h_init;
       long nst = 0, nfe = 0;
       CVodeGetNumSteps(cv, &nst);
       CVodeGetNumRhsEvals(cv, &nfe);
@@ -653,6 +676,7 @@ struct Plant::Impl {
   }
 
   void advance(const std::array<double, 3>& duty_in, bool gates) {
+    reuse_first_step = true;
     const double t0 = t, t_end = t0 + T;
     const double q_va0 = y[kQVa], q_vb0 = y[kQVb], q_ia0 = y[kQIa], q_ib0 = y[kQIb];
     sine = false;
@@ -716,6 +740,7 @@ struct Plant::Impl {
   }
 
   void advance_sine(double dt) {
+    reuse_first_step = false;
     const double q_va0 = y[kQVa], q_vb0 = y[kQVb], q_ia0 = y[kQIa], q_ib0 = y[kQIb];
     sine = true;
     integrate_to(t + dt);

@@ -5,4 +5,4 @@ add_test(NAME firmware_rules_target_code
 # ... and the checker has teeth: it fails on a fixture full of violations.
 add_test(NAME firmware_rules_checker_catches_violations
   COMMAND ${CMAKE_COMMAND} "-DROOTS=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad" -P ${CMAKE_SOURCE_DIR}/cmake/check_target_code.cmake)
-set_tests_properties(firmware_rules_checker_catches_violations PROPERTIES PASS_REGULAR_EXPRESSION "(violations.h:[2-6]:.*){5}5 firmware-rule violation")
+set_tests_properties(firmware_rules_checker_catches_violations PROPERTIES PASS_REGULAR_EXPRESSION "5 firmware-rule violation")

@@ -25,6 +25,7 @@ const double kVp = std::sqrt(2.0 / 3.0) * 380.0;  // peak phase voltage
 
 PlantConfig paper_config() {
   PlantConfig c;
+  c.integrator.energy_ledger = true;  // several tests read the energy ledger
   c.motor = afo::cfg::paper_motor();
   return c;
 }

@@ -82,6 +82,7 @@ struct SineSupplyConfig {
 };
 
 struct IntegratorConfig {
+  bool energy_ledger = false;   // integrate the energy ledger (energy-balance checks) with CVODE
   Integrator method = Integrator::cvode;
   double rtol = 1e-6;
   double atol_current = 1e-7;   // [A]
