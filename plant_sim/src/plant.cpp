@@ -106,6 +106,8 @@ struct Plant::Impl {
   double* y = ybuf;
   double h_first = 0.0;   // CVODE's first step after the previous restart, reused
   bool reuse_first_step = false;  // only for the inverter's period-by-period restarts
+  bool averages_outside = false;  // period averages computed in advance(), not integrated
+  double i_start[2] = {0.0, 0.0}, v_start[2] = {0.0, 0.0};
   // CVODE
   SUNContext ctx = nullptr;
   void* cv = nullptr;
@@ -151,7 +153,11 @@ struct Plant::Impl {
     std::sort(breakpoints.begin(), breakpoints.end());
 
     if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("plant: SUNContext_Create");
-    n_cv = cfg.integrator.energy_ledger ? kN : kNNoLedger;
+    // Averaged inverter on a stiff link: the period-average voltage is known exactly (duties x
+    // V_dc), so CVODE carries only the 7 core states; the averages are added in advance().
+    averages_outside = cfg.inverter.model == InverterModel::averaged && cfg.inverter.dc.stiff &&
+                       !cfg.integrator.energy_ledger;
+    n_cv = cfg.integrator.energy_ledger ? kN : (averages_outside ? kNCore : kNNoLedger);
     yv = N_VMake_Serial(n_cv, ybuf, ctx);
     for (int k = 0; k < kN; ++k) y[k] = 0.0;
     y[kOm] = cfg.mechanics.initial_speed;
@@ -736,6 +742,25 @@ struct Plant::Impl {
     last_gates = gates;
     t = t_end;
     ++stats.periods;
+    if (averages_outside && cfg.integrator.method == Integrator::cvode) {
+      // Exact for the averaged legs (gates on); with the gates off, the diode voltage is taken as
+      // the mean of its values at the period's ends. The current average is the trapezoid rule.
+      Elec o1;
+      electrical(t, y, cond, o1);
+      double va = o1.v[0], vb = o1.v[1];
+      if (!gates) {
+        va = 0.5 * (va + v_start[0]);
+        vb = 0.5 * (vb + v_start[1]);
+      }
+      y[kQVa] = q_va0 + va * T;
+      y[kQVb] = q_vb0 + vb * T;
+      y[kQIa] = q_ia0 + 0.5 * (i_start[0] + y[kIA]) * T;
+      y[kQIb] = q_ib0 + 0.5 * (i_start[1] + y[kIB]) * T;
+      v_start[0] = o1.v[0];
+      v_start[1] = o1.v[1];
+    }
+    i_start[0] = y[kIA];
+    i_start[1] = y[kIB];
     update_truth(y[kQVa] - q_va0, y[kQVb] - q_vb0, y[kQIa] - q_ia0, y[kQIb] - q_ib0, T);
   }
 

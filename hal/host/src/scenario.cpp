@@ -227,11 +227,18 @@ Scenario load_scenario(const std::string& path) {
   }
   for (const TableView& l : root.array_of_tables("load")) s.plant.mechanics.load.push_back(read_load(l));
 
+  // Closed-loop default: CVODE Adams at rtol 1e-5 (plant_sim/README.md: 4e-6 A and 2e-4 rad/s from
+  // a rtol 1e-11 reference over 2 s, at about 1.6x the speed of rtol 1e-6).
+  s.plant.integrator.rtol = 1e-5;
+  s.plant.integrator.atol_current = 1e-6;
+  s.plant.integrator.atol_flux = 1e-6;
+  s.plant.integrator.atol_speed = 1e-5;
   if (auto t = root.optional_table("integrator")) {
     std::string method = t->string_or("method", "cvode");
     if (method == "rk4") s.plant.integrator.method = afo::plant::Integrator::rk4;
     else if (method != "cvode") t->fail("method", "must be \"cvode\" or \"rk4\"");
     if (t->has("rtol")) s.plant.integrator.rtol = t->in_range("rtol", 1e-12, 1e-2, "-");
+    if (t->has("rk4_step")) s.plant.integrator.rk4_step = t->in_range("rk4_step", 1e-8, 1e-4, "s");
   }
   if (auto t = root.optional_table("motor_drift")) {
     s.plant.rs_drift_rel = t->number("rs_rel");
