@@ -88,7 +88,8 @@ struct Plant::Impl {
   double duty[3] = {0, 0, 0};
   int cond[3] = {1, 1, 1};  // +1 / -1 conducting with that current sign, 0 blocked
   bool brake_on = false;
-  bool imposed = false;
+  bool imposed = false;        // speed held this period (imposed speed or holding brake)
+  bool imposed_always = false; // imposed-speed mode (config or set_imposed_speed)
   double seg_mid = 0.0;     // midpoint of the integration segment (step loads)
   double carry[3] = {0, 0, 0};  // turn-on delay carried into the next period [s]
   Sw last_cmd[3] = {Sw::lower, Sw::lower, Sw::lower};
@@ -140,7 +141,8 @@ struct Plant::Impl {
     lm_lr = m.lm / m.lr;
     sine_vp = std::sqrt(2.0 / 3.0) * cfg.sine_supply.voltage_ll_rms;
     sine_w = 2.0 * kPi * cfg.sine_supply.frequency;
-    imposed = cfg.mechanics.imposed_speed;
+    imposed_always = cfg.mechanics.imposed_speed;
+    imposed = imposed_always || cfg.mechanics.brake_release > 0.0;
     // time breakpoints of the inputs (load steps and ramps, Rs drift)
     for (const auto& l : cfg.mechanics.load) {
       if (l.kind == LoadTerm::Kind::step || l.kind == LoadTerm::Kind::ramp) breakpoints.push_back(l.t_start);
@@ -683,6 +685,9 @@ struct Plant::Impl {
 
   void advance(const std::array<double, 3>& duty_in, bool gates) {
     reuse_first_step = true;
+    // Holding brake: the rotor stays at its initial speed until brake_release (checked per period;
+    // every period starts with a restart, so the release is a clean input discontinuity).
+    imposed = imposed_always || t < cfg.mechanics.brake_release - 1e-12;
     const double t0 = t, t_end = t0 + T;
     const double q_va0 = y[kQVa], q_vb0 = y[kQVb], q_ia0 = y[kQIa], q_ib0 = y[kQIb];
     sine = false;
@@ -880,6 +885,7 @@ void Plant::set_state(double i_alpha, double i_beta, double psi_alpha, double ps
 
 void Plant::set_imposed_speed(double omega_m) {
   impl_->imposed = true;
+  impl_->imposed_always = true;
   impl_->y[kOm] = omega_m;
   impl_->update_truth(0.0, 0.0, 0.0, 0.0, 0.0);
 }

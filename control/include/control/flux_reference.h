@@ -28,16 +28,20 @@ struct FluxReferenceState {
   FluxReferenceState() : trim(T(0.0f)) {}
 };
 
-// omega_e: stator frequency estimate [pu]; v_mag / v_max: last voltage command and the circle.
+// omega_e: stator frequency estimate [pu]; v_mag / v_max: last voltage command and the circle;
+// floor: the flux below which weakening stops adding voltage room (voltage_limit.h), [pu].
 template <typename T>
 inline T flux_reference(const FluxReferenceParams<T>& p, FluxReferenceState<T>& s, T omega_e, T v_mag,
-                        T v_max) {
+                        T v_max, T floor) {
   const T w = num::abs(omega_e);
   T lam = p.rated_flux;
   if (w > p.omega_fw) lam = num::div(p.rated_flux * p.omega_fw, w);
+  const T lowest = num::min_of(num::max_of(floor, p.min_flux), p.rated_flux);
   const T voltage_error = p.voltage_margin * v_max - v_mag;  // < 0: out of voltage
-  s.trim = num::clamp(s.trim + p.trim_gain_step * voltage_error, -p.rated_flux, T(0.0f));
-  return num::max_of(lam + s.trim, p.min_flux);
+  // The trim never takes the flux below the floor (it would only make the voltage worse).
+  const T trim_min = num::min_of(lowest - lam, T(0.0f));
+  s.trim = num::clamp(s.trim + p.trim_gain_step * voltage_error, trim_min, T(0.0f));
+  return num::max_of(lam + s.trim, lowest);
 }
 
 }  // namespace ctl

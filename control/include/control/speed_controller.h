@@ -22,9 +22,10 @@ struct SpeedControllerState {
   SpeedControllerState() : speed_ref_limited(T(0.0f)) {}
 };
 
+// torque_lo <= 0 <= torque_hi: the torque available in each direction now.
 template <typename T>
 inline T speed_control(const SpeedControllerParams<T>& p, SpeedControllerState<T>& s, T speed_ref,
-                       T speed, T torque_limit) {
+                       T speed, T torque_lo, T torque_hi) {
   if (p.max_accel_step > T(0.0f)) {
     const T delta = num::clamp(speed_ref - s.speed_ref_limited, -p.max_accel_step, p.max_accel_step);
     s.speed_ref_limited = s.speed_ref_limited + delta;
@@ -32,7 +33,7 @@ inline T speed_control(const SpeedControllerParams<T>& p, SpeedControllerState<T
     s.speed_ref_limited = speed_ref;
   }
   bool saturated = false;
-  return pi_step(p.pi, s.pi, s.speed_ref_limited - speed, -torque_limit, torque_limit, saturated);
+  return pi_step(p.pi, s.pi, s.speed_ref_limited - speed, torque_lo, torque_hi, saturated);
 }
 
 }  // namespace ctl

@@ -72,6 +72,7 @@ struct DriveState {
   ctl::SpeedControllerState<T> speed;
   ctl::RotorFluxModelState<T> flux_model;
   ctl::FluxReferenceState<T> flux_ref_state;
+  ctl::VoltageLimitState<T> voltage_limit;
   ctl::EncoderSpeedState<T> encoder;
   est::ObserverState<T> observer;
   T duty[3];
@@ -95,6 +96,7 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.speed = ctl::SpeedControllerState<T>();
   s.flux_model = ctl::RotorFluxModelState<T>();
   s.flux_ref_state = ctl::FluxReferenceState<T>();
+  s.voltage_limit = ctl::VoltageLimitState<T>();
   est::observer_reset(p.observer, s.observer, p.rs_initial);
   s.theta_e = T(0.0f);
   s.theta_slip = T(0.0f);
@@ -163,10 +165,20 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
   ctl::rotor_flux_update(p.flux_model, s.flux_model, s.i_dq.re);
   const T lam = num::max_of(s.flux_model.lam_r, p.flux_model.min_flux);
 
-  // References.
+  // References. Above base speed the flux and the torque current are bounded by the voltage
+  // the inverter can give (control/voltage_limit.h).
   const T v_max = ctl::voltage_limit(p.modulator, s.vdc);
-  s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, s.v_mag, v_max);
+  const ctl::VoltageLimits<T> vl = ctl::voltage_limits(p.voltage_limit, s.voltage_limit, s.omega_e, v_max);
+  s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, s.v_mag, v_max, vl.flux_floor);
   T id_ref = num::div(s.flux_ref, p.flux_model.lm_pu);
+  id_ref = num::min_of(id_ref, p.max_current);
+  const T iq_current_max = num::sqrt(num::max_of(p.max_current * p.max_current - id_ref * id_ref, zero));
+  T iq_motoring = iq_current_max, iq_generating = iq_current_max;
+  ctl::voltage_limited_iq(p.voltage_limit, vl, id_ref, iq_current_max, iq_motoring, iq_generating);
+  // Positive i_q motors at positive stator frequency.
+  const bool forward = !(s.omega_e < zero);
+  const T iq_hi = forward ? iq_motoring : iq_generating;
+  const T iq_lo = -(forward ? iq_generating : iq_motoring);
   T iq_ref = zero;
   if (p.mode == kModeCurrent) {
     id_ref = T(cmd.id_ref / p.base.current);
@@ -175,15 +187,14 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
     if (++s.speed_divider >= p.speed_decimation) {
       s.speed_divider = 0;
       s.speed_ref = T(cmd.speed_ref / p.base.mech_speed);
-      const T iq_room = num::sqrt(num::max_of(p.max_current * p.max_current - id_ref * id_ref, zero));
-      const T torque_room = num::min_of(p.torque_limit, p.torque_per_current_flux * lam * iq_room);
-      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r, torque_room);
+      const T k_t = p.torque_per_current_flux * lam;
+      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r,
+                                        num::max_of(-p.torque_limit, k_t * iq_lo),
+                                        num::min_of(p.torque_limit, k_t * iq_hi));
     }
     iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
+    iq_ref = num::clamp(iq_ref, iq_lo, iq_hi);
   }
-  id_ref = num::min_of(id_ref, p.max_current);
-  const T iq_max = num::sqrt(num::max_of(p.max_current * p.max_current - id_ref * id_ref, zero));
-  iq_ref = num::clamp(iq_ref, -iq_max, iq_max);
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
   // Indirect field orientation: slip from the torque current and the model flux.

@@ -10,6 +10,7 @@
 #include "control/modulator.h"
 #include "control/rotor_flux_model.h"
 #include "control/speed_controller.h"
+#include "control/voltage_limit.h"
 #include "estimator/adaptive_flux_observer.h"
 #include "firmware/drive_config.h"
 #include "firmware/per_unit.h"
@@ -36,6 +37,7 @@ struct DriveParams {
   ctl::SpeedControllerParams<T> speed;
   ctl::RotorFluxModelParams<T> flux_model;
   ctl::FluxReferenceParams<T> flux_ref;
+  ctl::VoltageLimitParams<T> voltage_limit;
   ctl::ModulatorParams<T> modulator;
   ctl::EncoderSpeedParams<T> encoder;
   est::ObserverParams<T> observer;
@@ -130,6 +132,14 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.flux_ref.voltage_margin = T(0.98f);
   p.flux_ref.trim_gain_step = T(20.0f * h);
   p.flux_ref.omega_fw = T(w_lo / b.speed);
+
+  const float l_to_pu = b.current / b.flux;
+  p.voltage_limit.ls = T(m.ls * l_to_pu);
+  p.voltage_limit.l_sigma = T(l_sigma * l_to_pu);
+  p.voltage_limit.lm_over_ls = T(m.lm / m.ls);
+  p.voltage_limit.rs = T(m.rs * z_to_pu);
+  p.voltage_limit.min_speed = T(0.05f);
+  p.voltage_limit.filter = T(h / 2.0e-3f);  // 2 ms
 
   p.modulator.dead_time_fraction = T(c.board.dead_time * c.board.pwm_frequency);
   p.modulator.device_drop = T(c.board.device_drop / b.voltage);

@@ -224,6 +224,7 @@ Scenario load_scenario(const std::string& path) {
   if (auto t = root.optional_table("mechanics")) {
     s.plant.mechanics.imposed_speed = t->boolean_or("imposed_speed", false);
     s.plant.mechanics.initial_speed = t->number_or("initial_speed", 0.0);
+    if (t->has("brake_release")) s.plant.mechanics.brake_release = t->non_negative("brake_release", "s");
   }
   for (const TableView& l : root.array_of_tables("load")) s.plant.mechanics.load.push_back(read_load(l));
 

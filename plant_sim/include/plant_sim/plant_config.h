@@ -70,6 +70,8 @@ struct LoadTerm {
 struct MechanicsConfig {
   bool imposed_speed = false;     // speed follows speed_profile instead of the torque balance
   double initial_speed = 0.0;     // [rad/s mech]
+  double brake_release = 0.0;     // [s] holding brake: rotor held at initial_speed until then
+                                  // (an active load cannot spin a motor that is still magnetising)
   std::vector<LoadTerm> load;
 };
 
