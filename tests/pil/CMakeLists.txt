@@ -1,0 +1,40 @@
+# Processor-in-the-loop (hal/cortex_m): the PIL replay built natively, the recorder, the test that
+# compares host closed loop, host replay and the Cortex-M4F image under QEMU, and afo-pil-bench.
+set(AFO_PIL_INCLUDE ${CMAKE_SOURCE_DIR}/hal/cortex_m/include)
+
+add_executable(afo-pil-replay-host ${CMAKE_CURRENT_LIST_DIR}/host_replay_main.cpp)
+target_include_directories(afo-pil-replay-host PRIVATE ${AFO_PIL_INCLUDE})
+target_link_libraries(afo-pil-replay-host PRIVATE afo_firmware afo_warnings)
+
+# The recorder is compiled here (it is a source of hal/host; afo_hal_host may list it too).
+add_library(afo_pil_recorder STATIC ${CMAKE_SOURCE_DIR}/hal/host/src/isr_recorder.cpp)
+target_include_directories(afo_pil_recorder PUBLIC ${AFO_PIL_INCLUDE})
+target_link_libraries(afo_pil_recorder PUBLIC afo_hal_host PRIVATE afo_warnings)
+
+# The Cortex-M4F image, cross-built as an external project when the toolchain is installed.
+find_program(AFO_ARM_GXX_HOST_SIDE arm-none-eabi-g++)
+find_program(AFO_QEMU_ARM_HOST_SIDE qemu-system-arm)
+set(AFO_PIL_M4_ELF "")
+if(AFO_ARM_GXX_HOST_SIDE)
+  include(ExternalProject)
+  set(m4_dir ${CMAKE_BINARY_DIR}/m4)
+  ExternalProject_Add(afo_pil_m4_image
+    SOURCE_DIR ${CMAKE_SOURCE_DIR}/hal/cortex_m
+    BINARY_DIR ${m4_dir}
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${CMAKE_SOURCE_DIR}/toolchain/arm-none-eabi-gcc.cmake
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS ${m4_dir}/afo_pil_m4.elf)
+  set(AFO_PIL_M4_ELF ${m4_dir}/afo_pil_m4.elf)
+endif()
+
+add_executable(test_pil ${CMAKE_CURRENT_LIST_DIR}/test_pil.cpp)
+target_link_libraries(test_pil PRIVATE afo_pil_recorder GTest::gtest_main afo_warnings)
+target_compile_definitions(test_pil PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  AFO_PIL_HOST_REPLAY="$<TARGET_FILE:afo-pil-replay-host>"
+  AFO_PIL_M4_ELF="${AFO_PIL_M4_ELF}" AFO_QEMU_ARM="${AFO_QEMU_ARM_HOST_SIDE}")
+add_dependencies(test_pil afo-pil-replay-host)
+if(TARGET afo_pil_m4_image)
+  add_dependencies(test_pil afo_pil_m4_image)
+endif()
+gtest_discover_tests(test_pil DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "pil" TIMEOUT 900)

@@ -1,0 +1,134 @@
+// Processor-in-the-loop: a sensorless closed-loop run of scenarios/default.toml is recorded ISR by
+// ISR (inputs and outputs), replayed by the host build of the PIL replay (must be bit-identical
+// to the closed loop), and by the Cortex-M4F image under QEMU (compared with the host replay;
+// skipped with the reason when the cross toolchain or QEMU is missing).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+
+#include "pil_util.h"
+
+namespace {
+
+using afo::host::IsrRecording;
+using afo::host::ReplayOutputs;
+
+constexpr double kSeconds = 1.0;  // calibration, magnetising, the speed step at 0.5 s
+
+std::string temp(const std::string& name) { return testing::TempDir() + "afo_pil_" + name; }
+
+class Pil : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    recording_ = new IsrRecording(afo::pil_test::record_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/default.toml", kSeconds));
+    afo::host::write_recording(temp("in.bin"), *recording_);
+    afo::host::write_outputs(temp("expected.bin"), recording_->outputs);
+  }
+  static void TearDownTestSuite() {
+    delete recording_;
+    recording_ = nullptr;
+  }
+  static ReplayOutputs host_replay() {
+    const std::string out = temp("host_out.bin");
+    const int rc = afo::pil_test::run_command(std::string(AFO_PIL_HOST_REPLAY) + " " + temp("in.bin") + " " + out);
+    EXPECT_EQ(rc, 0);
+    return afo::host::read_outputs(out);
+  }
+  static IsrRecording* recording_;
+};
+IsrRecording* Pil::recording_ = nullptr;
+
+TEST_F(Pil, RecordingCoversTheRunAndRoundTrips) {
+  const IsrRecording& r = *recording_;
+  ASSERT_EQ(r.inputs.size(), static_cast<size_t>(kSeconds * 10000.0));
+  // The run reached the running state with PWM on (not a recording of an idle drive).
+  const auto running = std::count_if(r.outputs.begin(), r.outputs.end(), [](const afo::pil::IsrOutput& o) {
+    return o.state_id == afo::fw::kStateRunning && o.pwm.enable;
+  });
+  EXPECT_GT(running, 1000);
+  EXPECT_EQ(r.outputs.back().fault, 0);
+  const IsrRecording back = afo::host::read_recording(temp("in.bin"));
+  ASSERT_EQ(back.inputs.size(), r.inputs.size());
+  EXPECT_EQ(back.dlog_prescaler, r.dlog_prescaler);
+  EXPECT_EQ(back.config.motor.rs, r.config.motor.rs);
+  EXPECT_EQ(back.config.estimator.max_flux_rel, r.config.estimator.max_flux_rel);
+  for (size_t k = 0; k < r.inputs.size(); ++k) {
+    ASSERT_EQ(std::memcmp(back.inputs[k].adc.current, r.inputs[k].adc.current, sizeof r.inputs[k].adc.current), 0) << k;
+    ASSERT_EQ(back.inputs[k].command.speed_ref, r.inputs[k].command.speed_ref) << k;
+    ASSERT_EQ(back.inputs[k].command.run, r.inputs[k].command.run) << k;
+  }
+}
+
+TEST_F(Pil, HostReplayIsBitIdenticalToTheClosedLoop) {
+  const ReplayOutputs got = host_replay();
+  ASSERT_EQ(got.outputs.size(), recording_->outputs.size());
+  EXPECT_TRUE(got.has_trailer);
+  size_t mismatches = 0, first = 0;
+  for (size_t k = 0; k < got.outputs.size(); ++k)
+    if (afo::host::comparable_words(got.outputs[k]) != afo::host::comparable_words(recording_->outputs[k]))
+      if (mismatches++ == 0) first = k;
+  EXPECT_EQ(mismatches, 0u) << "first mismatch at ISR " << first;
+}
+
+TEST_F(Pil, CortexM4ReplayUnderQemuMatchesTheHostBuild) {
+  const std::string elf = AFO_PIL_M4_ELF, qemu = AFO_QEMU_ARM;
+  if (elf.empty()) GTEST_SKIP() << "arm-none-eabi-g++ not found at configure time: no Cortex-M4F image";
+  if (qemu.empty()) GTEST_SKIP() << "qemu-system-arm not found at configure time";
+  if (!std::filesystem::exists(elf)) GTEST_SKIP() << "Cortex-M4F image not built: " << elf;
+  const ReplayOutputs host = host_replay();
+  const std::string out = temp("m4_out.bin");
+  const int rc = afo::pil_test::run_command(afo::pil_test::qemu_command(qemu, elf, temp("in.bin"), out));
+  ASSERT_EQ(rc, 0) << "QEMU run failed (exit " << rc << "), log in " << out << ".log";
+  const ReplayOutputs m4 = afo::host::read_outputs(out);
+  ASSERT_EQ(m4.outputs.size(), host.outputs.size());
+  ASSERT_TRUE(m4.has_trailer);
+
+  // Bit-identical prefix, then how the first difference looks and how it grows.
+  const size_t n = host.outputs.size();
+  size_t identical = 0, first = n;
+  for (size_t k = 0; k < n; ++k) {
+    if (afo::host::comparable_words(host.outputs[k]) == afo::host::comparable_words(m4.outputs[k])) ++identical;
+    else if (first == n) first = k;
+  }
+  // First ISR where libm sees a non-trivial argument: the field angle has moved.
+  size_t angle_moves = n;
+  for (size_t k = 0; k < n && angle_moves == n; ++k)
+    if (host.outputs[k].state[0] != 0.0f) angle_moves = k;
+  std::printf("Cortex-M4F (QEMU) vs host: %zu of %zu ISRs bit-identical; identical prefix %zu ISRs; the field angle "
+              "first moves at ISR %zu\n", identical, n, first, angle_moves);
+  RecordProperty("bit_identical_isrs", std::to_string(identical));
+  RecordProperty("identical_prefix", std::to_string(first));
+  if (first == n) return;  // bit-identical throughout
+
+  // Float build: newlib's single-precision sinf/cosf (fdlibm-derived, __OBSOLETE_MATH on an FPU
+  // without double) and glibc's (double-evaluated) differ in the last bit for some arguments, so
+  // bit identity ends where the angle starts to move. The difference at that ISR is a few ulp;
+  // the replay is open loop (recorded currents do not answer the replayed voltages), so it then
+  // grows through the angle integrator and the observer and later records are not comparable.
+  EXPECT_GE(first, angle_moves) << "a difference before any libm call with a non-trivial argument";
+  const auto& a = host.outputs[first];
+  const auto& b = m4.outputs[first];
+  EXPECT_TRUE(a.state_id == b.state_id && a.fault == b.fault && a.pwm.enable == b.pwm.enable);
+  for (int j = 0; j < 3; ++j) EXPECT_LE(std::abs(int(a.pwm.compare[j]) - int(b.pwm.compare[j])), 1);
+  for (int j = 0; j < afo::pil::kStateFloats; ++j) {
+    const float d = std::fabs(a.state[j] - b.state[j]);
+    EXPECT_LE(d, 1e-6f) << afo::pil::state_name(j) << " at the first differing ISR " << first;
+    if (d > 0.0f) std::printf("  at ISR %zu: %s %.9g (host) vs %.9g (M4)\n", first, afo::pil::state_name(j), a.state[j], b.state[j]);
+  }
+  for (size_t lo = first; lo < n; lo += 1000) {
+    float d_theta = 0.0f, d_speed = 0.0f;
+    int d_cmp = 0;
+    for (size_t k = lo; k < std::min(n, lo + 1000); ++k) {
+      d_theta = std::max(d_theta, std::fabs(host.outputs[k].state[0] - m4.outputs[k].state[0]));
+      d_speed = std::max(d_speed, std::fabs(host.outputs[k].state[3] - m4.outputs[k].state[3]));
+      for (int j = 0; j < 3; ++j)
+        d_cmp = std::max(d_cmp, std::abs(int(host.outputs[k].pwm.compare[j]) - int(m4.outputs[k].pwm.compare[j])));
+    }
+    std::printf("  ISRs %zu..%zu: max |d theta_e| %.2g rad, |d speed_hat| %.2g pu, |d compare| %d counts\n", lo,
+                std::min(n, lo + 1000) - 1, d_theta, d_speed, d_cmp);
+  }
+}
+
+}  // namespace
