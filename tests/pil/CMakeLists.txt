@@ -38,3 +38,14 @@ if(TARGET afo_pil_m4_image)
   add_dependencies(test_pil afo_pil_m4_image)
 endif()
 gtest_discover_tests(test_pil DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "pil" TIMEOUT 900)
+
+# afo-pil-bench: instruction counts, size and stack of the M4 image (for make bench).
+find_program(AFO_ARM_SIZE_HOST_SIDE arm-none-eabi-size)
+add_executable(afo-pil-bench ${CMAKE_CURRENT_LIST_DIR}/pil_bench.cpp)
+target_link_libraries(afo-pil-bench PRIVATE afo_pil_recorder afo_warnings)
+target_compile_definitions(afo-pil-bench PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  AFO_PIL_M4_ELF="${AFO_PIL_M4_ELF}" AFO_QEMU_ARM="${AFO_QEMU_ARM_HOST_SIDE}"
+  AFO_ARM_SIZE_TOOL="$<$<BOOL:${AFO_ARM_SIZE_HOST_SIDE}>:${AFO_ARM_SIZE_HOST_SIDE}>")
+if(TARGET afo_pil_m4_image)
+  add_dependencies(afo-pil-bench afo_pil_m4_image)
+endif()

@@ -67,7 +67,7 @@ class SemihostingIo {
     return (start - now) & 0x00FFFFFFu;  // SysTick counts down, 24 bits
   }
   __attribute__((noinline)) void stack_paint() {
-    paint_top_ = stack_pointer() - 64u;
+    paint_top_ = stack_pointer();  // the caller's stack pointer, less this leaf's (empty) frame
     for (uint32_t* p = __stack_limit__; reinterpret_cast<uint32_t>(p) < paint_top_; ++p) *p = kStackPaint;
   }
   uint32_t stack_used_bytes() const {

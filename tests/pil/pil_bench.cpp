@@ -1,0 +1,99 @@
+// afo-pil-bench: the ISR's cost on the Cortex-M4F under QEMU over a recorded closed-loop run.
+//   afo-pil-bench [SCENARIO.toml [SECONDS]]     (defaults: scenarios/default.toml, its duration)
+// Prints instructions per ISR call (worst and mean, overall and per drive state), the timer
+// calibration, code and RAM size (arm-none-eabi-size), the measured ISR stack depth (painted
+// stack) and the largest frames from -fstack-usage.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pil_util.h"
+
+namespace {
+const char* state_label(int32_t id) {
+  switch (id) {
+    case afo::fw::kStateIdle: return "idle";
+    case afo::fw::kStateCalibrating: return "calibrating";
+    case afo::fw::kStateMagnetising: return "magnetising";
+    case afo::fw::kStateRunning: return "running";
+    case afo::fw::kStateFault: return "fault";
+    default: return "?";
+  }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string elf = AFO_PIL_M4_ELF, qemu = AFO_QEMU_ARM, size_tool = AFO_ARM_SIZE_TOOL;
+  if (elf.empty() || qemu.empty() || !std::filesystem::exists(elf)) {
+    std::printf("afo-pil-bench: skipped (needs arm-none-eabi-g++ and qemu-system-arm; image: '%s')\n", elf.c_str());
+    return 0;
+  }
+  const std::string scenario = argc > 1 ? argv[1] : std::string(AFO_SOURCE_DIR) + "/scenarios/default.toml";
+  double seconds = argc > 2 ? std::atof(argv[2]) : afo::host::load_scenario(scenario).duration;
+  const std::string dir = std::filesystem::temp_directory_path().string() + "/afo_pil_bench_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  const afo::host::IsrRecording rec = afo::pil_test::record_scenario(scenario, seconds);
+  afo::host::write_recording(dir + "/in.bin", rec);
+  const int rc = afo::pil_test::run_command(afo::pil_test::qemu_command(qemu, elf, dir + "/in.bin", dir + "/out.bin"));
+  if (rc != 0) {
+    std::printf("afo-pil-bench: QEMU run failed with exit status %d (log %s/out.bin.log)\n", rc, dir.c_str());
+    return 1;
+  }
+  const afo::host::ReplayOutputs r = afo::host::read_outputs(dir + "/out.bin");
+  if (!r.has_trailer || r.outputs.empty()) {
+    std::printf("afo-pil-bench: incomplete output\n");
+    return 1;
+  }
+  std::printf("Cortex-M4F PIL (QEMU mps2-an386, -icount shift=10), %s, %zu ISRs (%.2f s)\n", scenario.c_str(),
+              r.outputs.size(), seconds);
+  std::printf("  timer calibration: empty measurement %u ticks, %g-instruction loop %u ticks -> %.4f ticks/instruction\n",
+              r.calibration_empty, afo::pil_test::kCalibrationInstructions, r.calibration_loop,
+              (double(r.calibration_loop) - r.calibration_empty) / afo::pil_test::kCalibrationInstructions);
+  struct Acc { double sum = 0, worst = 0; size_t n = 0; };
+  std::map<int32_t, Acc> by_state;
+  Acc all;
+  for (const auto& o : r.outputs) {
+    const double i = afo::pil_test::instructions(o.cost_ticks, r);
+    for (Acc* a : {&all, &by_state[o.state_id]}) {
+      a->sum += i;
+      a->worst = std::max(a->worst, i);
+      ++a->n;
+    }
+  }
+  std::printf("  instructions per ISR (Drive<float>::on_pwm_interrupt, incl. DLOG record):\n");
+  std::printf("    %-12s %8s %10s %10s\n", "state", "ISRs", "mean", "worst");
+  for (const auto& [id, a] : by_state)
+    std::printf("    %-12s %8zu %10.0f %10.0f\n", state_label(id), a.n, a.sum / static_cast<double>(a.n), a.worst);
+  std::printf("    %-12s %8zu %10.0f %10.0f   (budget: 2000 per sensorless step)\n", "all", all.n, all.sum / static_cast<double>(all.n), all.worst);
+  std::printf("  ISR stack depth (painted stack, deepest over the run): %u bytes\n", r.stack_used_bytes);
+  if (!size_tool.empty()) {
+    std::printf("  size (%s):\n", size_tool.c_str());
+    std::fflush(stdout);
+    afo::pil_test::run_command(size_tool + " -A " + elf + " | grep -E '^(section|\\.text|\\.data|\\.bss|\\.stack)'");
+  }
+  // -fstack-usage: the largest frames of the image.
+  std::vector<std::pair<long, std::string>> frames;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(std::filesystem::path(elf).parent_path()))
+    if (e.path().extension() == ".su") {
+      std::ifstream f(e.path());
+      std::string line;
+      while (std::getline(f, line)) {
+        std::istringstream s(line);
+        std::string where, bytes, kind;
+        if (std::getline(s, where, '\t') && std::getline(s, bytes, '\t')) frames.emplace_back(std::atol(bytes.c_str()), where);
+      }
+    }
+  std::sort(frames.rbegin(), frames.rend());
+  std::printf("  largest stack frames (-fstack-usage, bytes):\n");
+  for (size_t k = 0; k < std::min<size_t>(6, frames.size()); ++k) {
+    const std::string& w = frames[k].second;
+    std::printf("    %6ld  %s\n", frames[k].first, w.substr(w.rfind('/') + 1).c_str());
+  }
+  std::filesystem::remove_all(dir);
+  return 0;
+}
