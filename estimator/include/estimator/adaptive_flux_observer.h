@@ -87,13 +87,50 @@ namespace detail {
 template <typename T>
 struct ObserverMatrix {
   num::Complex<T> f11, f12, f21, f22;
+  ObserverGain<T> gain;
 };
+
+// F = A_hat(omega_hat, Rs_hat) + [k_c; k_f] C, per step; speed in pu electrical, rs in pu.
+template <typename T>
+inline ObserverMatrix<T> observer_matrix(const ObserverParams<T>& p, T speed, T rs) {
+  const ObserverModel<T>& m = p.model;
+  const T w = speed * m.speed_to_step;  // electrical angle per step
+  const ObserverGainPlan<T> plan = plan_observer_gain(m, rs, p.gain_design, p.pole_factor, p.slip_margin_step);
+  ObserverMatrix<T> f;
+  f.gain = observer_gain(plan, w);
+  const T a1 = -(rs * m.rs_to_gamma + m.r_r);
+  f.f11 = num::Complex<T>(a1, T(0.0f)) + f.gain.current_row;
+  f.f12 = num::Complex<T>(m.a2, -m.n * w);
+  f.f21 = num::Complex<T>(m.a4, T(0.0f)) + f.gain.flux_row;
+  f.f22 = num::Complex<T>(m.a5, w);
+  return f;
+}
 template <typename T>
 inline void apply(const ObserverMatrix<T>& f, const num::Complex<T>& x1, const num::Complex<T>& x2,
                   num::Complex<T>& y1, num::Complex<T>& y2) {
   y1 = f.f11 * x1 + f.f12 * x2;
   y2 = f.f21 * x1 + f.f22 * x2;
 }
+// g_w, g_R of rs_adaptation.h from F at stator frequency omega_e [pu]. The common factor 1/D is
+// kept (it rotates and scales both directions alike, so the decoupled estimate is unchanged, but
+// the angle test in rs_adaptation_step needs both in the same frame).
+template <typename T>
+inline RsErrorDirections<T> rs_error_directions(const ObserverParams<T>& p, const ObserverMatrix<T>& f,
+                                                const ObserverState<T>& s, T omega_e) {
+  const ObserverModel<T>& m = p.model;
+  const num::Complex<T> jwe(T(0.0f), omega_e * m.speed_to_step);
+  const num::Complex<T> a = f.f11 - jwe;
+  const num::Complex<T> d22 = f.f22 - jwe;
+  const num::Complex<T> det = a * d22 - f.f12 * f.f21;
+  // 1/det = conj(det) / |det|^2
+  const T det2 = num::norm2(det);
+  const num::Complex<T> inv_det = num::conj(det) * num::div(T(1.0f), num::max_of(det2, T(1e-12f)));
+  RsErrorDirections<T> d;
+  d.g_w = num::mul_j(s.lam_hat * (d22 * m.n + f.f12)) * (inv_det * m.speed_to_step);
+  d.g_r = d22 * s.i_hat * (inv_det * m.rs_to_gamma);
+  return d;
+}
+
 template <typename T>
 inline bool finite(const num::Complex<T>& z) {
   return num::is_finite(z.re) && num::is_finite(z.im);
@@ -107,20 +144,22 @@ inline void observer_step(const ObserverParams<T>& p, ObserverState<T>& s, const
 
   // Adaptation on the innovation at k (eqs. (5)-(7) and (35)).
   s.error = in.i_meas - s.i_hat;
+  const T speed_before = s.speed.estimate;
   speed_adaptation_step(p.speed, s.speed, s.error, s.lam_hat, in.adapt_speed);
-  rs_adaptation_step(p.rs, s.rs, s.error, s.i_hat, in.adapt_rs, in.torque_current, in.stator_frequency);
+  const T speed_change = s.speed.estimate - speed_before;
+  if (in.adapt_rs && p.rs.law == kRsLawDecoupled) {
+    // Error directions at the estimates of this step (the matrix of the last prediction).
+    const detail::ObserverMatrix<T> f0 = detail::observer_matrix(p, s.speed.estimate, s.rs.estimate);
+    rs_adaptation_step(p.rs, s.rs, s.error, s.i_hat, true, in.torque_current, in.stator_frequency,
+                       detail::rs_error_directions(p, f0, s, in.stator_frequency), speed_change);
+  } else {
+    rs_adaptation_step(p.rs, s.rs, s.error, s.i_hat, in.adapt_rs, in.torque_current, in.stator_frequency,
+                       RsErrorDirections<T>(), speed_change);
+  }
 
   // Observer matrix at the new estimates, eq. (4) with the gain of eq. (10) and flux rows.
-  const T w = s.speed.estimate * m.speed_to_step;  // electrical angle per step
-  const T rs = s.rs.estimate;
-  const ObserverGainPlan<T> plan = plan_observer_gain(m, rs, p.gain_design, p.pole_factor, p.slip_margin_step);
-  const ObserverGain<T> gain = observer_gain(plan, w);
-  const T a1 = -(rs * m.rs_to_gamma + m.r_r);
-  detail::ObserverMatrix<T> f;
-  f.f11 = num::Complex<T>(a1, T(0.0f)) + gain.current_row;
-  f.f12 = num::Complex<T>(m.a2, -m.n * w);
-  f.f21 = num::Complex<T>(m.a4, T(0.0f)) + gain.flux_row;
-  f.f22 = num::Complex<T>(m.a5, w);
+  const detail::ObserverMatrix<T> f = detail::observer_matrix(p, s.speed.estimate, s.rs.estimate);
+  const ObserverGain<T> gain = f.gain;
 
   // f0 = h (F x + g), g = [b v - k_c i; -k_f i]  (the gain acts on i_hat - i).
   num::Complex<T> d1, d2;

@@ -9,13 +9,34 @@
 // stator frequency nothing is observable, so the law integrates only while |i_q| and |omega_e|
 // are above thresholds and freezes otherwise; it is several times slower than the speed
 // adaptation; Rs_hat is clamped to a physical range; it is switched on and off at run time.
+//
+// Two error signals (RsAdaptationParams::law):
+//  - kRsLawPopov, eq. (35): eps_R = e . i_hat. Its derivation assumes the flux estimate is right
+//    (the paper's "lam_r = lam_hat_r" before eq. (25)); with a speed error the current error has a
+//    component along i_hat too, and in generating operation that component can have the sign that
+//    drives Rs_hat away from the truth (measured: Rs_hat runs to its clamp at zero speed, 20 % load,
+//    after the estimator has lost its equilibrium).
+//  - kRsLawDecoupled (default): the linearised steady state of the error dynamics gives the
+//    current error as e = g_w dw + g_R dRs, with (sync frame, F the observer matrix, w_e the stator
+//    frequency, D = det(F - j w_e I)):
+//        g_w = j lam_hat ((f22 - j w_e) n + f12) / D,     g_R = (f22 - j w_e) i_hat gamma_R / D
+//    (docs/equations.md). Projecting e on the direction orthogonal to g_w removes the speed error:
+//        dRs_est = cross(g_w, e) / cross(g_w, g_R),
+//    an estimate of Rs - Rs_hat that the PI drives to zero. The speed and Rs loops are then
+//    triangular (Rs does not see the speed error to first order), and the loop gain is the same at
+//    every operating point. Where g_R is nearly parallel to g_w (no load) the projection is
+//    ill-conditioned and the law freezes.
 #include "numeric/complex.h"
 
 namespace afo {
 namespace est {
 
+enum RsAdaptationLaw { kRsLawPopov = 0, kRsLawDecoupled = 1 };
+
 template <typename T>
 struct RsAdaptationParams {
+  RsAdaptationLaw law;
+  T min_sin_angle;   // decoupled: freeze while |sin angle(g_w, g_R)| is below this
   T kp;              // [pu ohm per pu eps_R]
   T ki_step;         // K_IR h
   T rs_min;          // clamp [pu]
@@ -23,6 +44,9 @@ struct RsAdaptationParams {
   T min_torque_current;   // |i_q| threshold [pu]
   T min_stator_frequency; // |omega_e| threshold [pu]
   T min_current_sq;       // |i_hat|^2 floor for the normalisation
+  T max_speed_change;     // freeze while the filtered |omega_hat change| per step exceeds this [pu]:
+                          // both laws assume a quasi-steady state
+  T change_filter;        // h / tau of that filter
 };
 
 template <typename T>
@@ -31,7 +55,8 @@ struct RsAdaptationState {
   T estimate;   // Rs_hat [pu]
   bool active;  // integrating this step
   bool at_limit;
-  RsAdaptationState() : integral(T(0.0f)), estimate(T(0.0f)), active(false), at_limit(false) {}
+  T speed_change;  // filtered |omega_hat(k) - omega_hat(k-1)| [pu]
+  RsAdaptationState() : integral(T(0.0f)), estimate(T(0.0f)), active(false), at_limit(false), speed_change(T(0.0f)) {}
 };
 
 template <typename T>
@@ -42,19 +67,47 @@ inline void rs_adaptation_reset(RsAdaptationState<T>& s, T rs_initial) {
   s.at_limit = false;
 }
 
+// Directions of the current error per unit speed error (g_w) and per unit Rs error (g_R), from
+// the observer matrix at the present estimates (see the header comment). Per-step coefficients.
+template <typename T>
+struct RsErrorDirections {
+  num::Complex<T> g_w;
+  num::Complex<T> g_r;
+};
+
+// error: e = i - i_hat. The Popov law uses only e and i_hat; the decoupled law also `dir`.
 template <typename T>
 inline void rs_adaptation_step(const RsAdaptationParams<T>& p, RsAdaptationState<T>& s,
                                const num::Complex<T>& e, const num::Complex<T>& i_hat, bool enabled,
-                               T torque_current, T stator_frequency) {
+                               T torque_current, T stator_frequency, const RsErrorDirections<T>& dir,
+                               T speed_change) {
+  s.speed_change = s.speed_change + p.change_filter * (num::abs(speed_change) - s.speed_change);
   s.active = enabled && num::abs(torque_current) > p.min_torque_current &&
-             num::abs(stator_frequency) > p.min_stator_frequency;
+             num::abs(stator_frequency) > p.min_stator_frequency && !(s.speed_change > p.max_speed_change);
+  // Signal whose positive value means "Rs_hat too low" (Rs - Rs_hat > 0).
+  T rs_error = T(0.0f);
+  if (s.active) {
+    if (p.law == kRsLawPopov) {
+      // eq. (35): Rs_hat = -(K_P eps_R + K_I int eps_R), eps_R = e . i_hat (normalised)
+      rs_error = -num::div(num::dot(e, i_hat), num::max_of(num::norm2(i_hat), p.min_current_sq));
+    } else {
+      const T across = num::cross(dir.g_w, dir.g_r);
+      const T gw2 = num::norm2(dir.g_w);
+      const T gr2 = num::norm2(dir.g_r);
+      // |sin angle|^2 = across^2 / (|g_w|^2 |g_R|^2)
+      if (across * across > p.min_sin_angle * p.min_sin_angle * gw2 * gr2) {
+        rs_error = num::div(num::cross(dir.g_w, e), across);
+      } else {
+        s.active = false;
+      }
+    }
+  }
   if (!s.active) {
     s.estimate = s.integral;  // frozen: no proportional kick from an unidentifiable error
     return;
   }
-  const T eps_r = num::div(num::dot(e, i_hat), num::max_of(num::norm2(i_hat), p.min_current_sq));
-  s.integral = num::clamp(s.integral - p.ki_step * eps_r, p.rs_min, p.rs_max);
-  s.estimate = num::clamp(s.integral - p.kp * eps_r, p.rs_min, p.rs_max);
+  s.integral = num::clamp(s.integral + p.ki_step * rs_error, p.rs_min, p.rs_max);
+  s.estimate = num::clamp(s.integral + p.kp * rs_error, p.rs_min, p.rs_max);
   s.at_limit = !(s.integral > p.rs_min) || !(s.integral < p.rs_max);
 }
 

@@ -63,12 +63,14 @@ struct EstimatorDesign {
   int16_t order;             // discretisation order (1 = forward Euler)
   float speed_kp;            // [rad/s elec per A/Wb] on eps_n = eps/|lam|^2 (docs/estimator.md)
   float speed_ki;            // [rad/s^2 elec per A/Wb]
-  float rs_kp;               // [ohm per unit eps_R/|i|^2]
-  float rs_ki;               // [ohm/s]
+  int16_t rs_law;            // est::RsAdaptationLaw: 0 Popov eq. (35), 1 decoupled (default)
+  float rs_kp;               // decoupled: [dimensionless, Rs_hat += kp dRs_est]; Popov: [ohm]
+  float rs_ki;               // decoupled: [1/s], the Rs estimator's bandwidth; Popov: [ohm/s]
   float rs_min_rel, rs_max_rel;       // clamp, relative to nominal Rs
   float rs_enable_torque_current;     // [A] |i_q| gate
   float rs_enable_stator_frequency;   // [rad/s elec] |omega_e| gate
   float rs_initial_rel;               // observer's initial Rs relative to the motor file's
+  float rs_max_accel;                 // [rad/s^2 mech] Rs adapts only while |d omega_hat/dt| is below
   float min_flux_rel;                 // adaptation starts above this fraction of rated flux
   float max_flux_rel;                 // divergence guard, multiple of rated flux
 };

@@ -193,8 +193,16 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.observer.speed.max_speed = T(1.5f * m.max_speed * pp / b.speed);
   p.rs_nominal = T(om.rs_nominal);
   p.rs_initial = T(om.rs_nominal * e.rs_initial_rel);
-  p.observer.rs.kp = T(e.rs_kp * z_to_pu);
-  p.observer.rs.ki_step = T(e.rs_ki * z_to_pu * h);
+  p.observer.rs.law = static_cast<est::RsAdaptationLaw>(e.rs_law);
+  p.observer.rs.min_sin_angle = T(0.1f);
+  // Quasi-steady gate: speed estimate changing by less than e.rs_max_accel [rad/s^2 mech].
+  p.observer.rs.max_speed_change = T(e.rs_max_accel * pp / b.speed * h);
+  p.observer.rs.change_filter = T(h / 0.02f);
+  // The decoupled law's error signal is already an Rs error in per unit: its gains are
+  // dimensionless and a rate. The Popov law's signal is a normalised current error.
+  const float rs_gain_scale = e.rs_law == est::kRsLawDecoupled ? 1.0f : z_to_pu;
+  p.observer.rs.kp = T(e.rs_kp * rs_gain_scale);
+  p.observer.rs.ki_step = T(e.rs_ki * rs_gain_scale * h);
   p.observer.rs.rs_min = T(om.rs_nominal * e.rs_min_rel);
   p.observer.rs.rs_max = T(om.rs_nominal * e.rs_max_rel);
   p.observer.rs.min_torque_current = T(e.rs_enable_torque_current / b.current);

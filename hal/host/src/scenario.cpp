@@ -128,13 +128,15 @@ afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& m, const 
   c.estimator.order = 3;
   c.estimator.speed_kp = 300.0f;
   c.estimator.speed_ki = 30000.0f;
+  c.estimator.rs_law = 1;       // decoupled (estimator/include/estimator/rs_adaptation.h)
   c.estimator.rs_kp = 0.0f;
-  c.estimator.rs_ki = 200.0f;
+  c.estimator.rs_ki = 5.0f;     // [1/s]: Rs time constant 0.2 s, several times slower than speed
   c.estimator.rs_min_rel = 0.5f;
   c.estimator.rs_max_rel = 2.0f;
   c.estimator.rs_enable_torque_current = static_cast<float>(0.1 * m.rated_torque / (1.5 * m.pole_pairs * m.lm / m.lr * m.rated_flux));
   c.estimator.rs_enable_stator_frequency = 1.0f;
   c.estimator.rs_initial_rel = 1.0f;
+  c.estimator.rs_max_accel = 20.0f;
   c.estimator.min_flux_rel = 0.2f;
   c.estimator.max_flux_rel = 3.0f;
 
@@ -298,8 +300,21 @@ Scenario load_scenario(const std::string& path) {
     }
     if (t->has("speed_kp")) est.speed_kp = static_cast<float>(t->non_negative("speed_kp", "rad/s per A/Wb"));
     if (t->has("speed_ki")) est.speed_ki = static_cast<float>(t->positive("speed_ki", "rad/s^2 per A/Wb"));
-    if (t->has("rs_kp")) est.rs_kp = static_cast<float>(t->non_negative("rs_kp", "ohm"));
-    if (t->has("rs_ki")) est.rs_ki = static_cast<float>(t->non_negative("rs_ki", "ohm/s"));
+    if (t->has("rs_law")) {
+      const std::string law = t->string("rs_law");
+      if (law == "popov") {
+        est.rs_law = 0;
+        est.rs_kp = 0.0f;
+        est.rs_ki = 200.0f;  // [ohm/s] on the normalised eq. (35) signal
+      } else if (law == "decoupled") {
+        est.rs_law = 1;
+      } else {
+        t->fail("rs_law", "must be \"popov\" (eq. (35)) or \"decoupled\"");
+      }
+    }
+    if (t->has("rs_kp")) est.rs_kp = static_cast<float>(t->non_negative("rs_kp", est.rs_law ? "-" : "ohm"));
+    if (t->has("rs_ki")) est.rs_ki = static_cast<float>(t->non_negative("rs_ki", est.rs_law ? "1/s" : "ohm/s"));
+    if (t->has("rs_max_accel")) est.rs_max_accel = static_cast<float>(t->positive("rs_max_accel", "rad/s^2"));
     s.rs_adaptation_start = t->number_or("rs_adaptation_start", -1.0);
   }
   if (auto t = root.optional_table("mismatch"); t && t->has("rs"))
