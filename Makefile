@@ -7,7 +7,7 @@ DEB_PACKAGES := cmake make g++ libeigen3-dev libsundials-dev libtomlplusplus-dev
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 PRESET ?= release
 
-.PHONY: deps configure build demo test test-asan bench clean
+.PHONY: deps configure build demo test test-asan bench update-traces clean
 
 deps:
 	@missing=""; for p in $(DEB_PACKAGES); do \
@@ -42,6 +42,14 @@ test-asan:
 
 bench: build
 	./build/$(PRESET)/tools/afodrive-bench
+
+# Re-record the committed regression traces (tests/traces/), after an intended change: the diff
+# of those files is then part of the review.
+update-traces: build
+	@for f in scenarios/paper_*.toml scenarios/regen_*.toml scenarios/slow_*.toml; do \
+	  [ -f "$$f" ] || continue; n=$$(basename $$f .toml); \
+	  ./build/$(PRESET)/tools/afodrive-hil $$f --trace tests/traces/$$n.csv --fixed-columns --no-plot > /dev/null && echo "recorded tests/traces/$$n.csv"; \
+	done
 
 clean:
 	rm -rf build out

@@ -37,10 +37,13 @@ int main(int argc, char** argv) {
   std::string out_dir = "out";
   std::string trace_path;
   bool no_plot = false;
+  bool fixed_columns = false;
   app.add_option("scenario", scenario_path, "scenario file (TOML)")->required();
   app.add_option("--out", out_dir, "output folder for trace and plot");
   app.add_option("--trace", trace_path, "trace file (default OUT/<scenario name>.csv)");
   app.add_flag("--no-plot", no_plot, "do not render the PNG plot");
+  app.add_flag("--fixed-columns", fixed_columns,
+               "write only the 19 fixed columns, 7 significant digits (committed regression traces)");
   CLI11_PARSE(app, argc, argv);
 
   afo::host::Scenario scenario;
@@ -55,7 +58,9 @@ int main(int argc, char** argv) {
 
   afo::host::RunSummary s;
   try {
-    afo::host::TraceWriter trace(trace_path, afo::host::trace_columns());
+    std::vector<std::string> cols = afo::host::trace_columns();
+    if (fixed_columns) cols.resize(afo::host::kFixedTraceColumns);
+    afo::host::TraceWriter trace(trace_path, cols, fixed_columns ? 7 : 9);
     afo::host::HilSimulation sim(scenario);
     s = sim.run(&trace);
     trace.close();

@@ -4,6 +4,7 @@
 //   afodrive-trace check TRACE window T0 T1 EXPR OP LIMIT     EXPR: abs_err_hat abs_track abs_omega rs_rel_err
 //   afodrive-trace check TRACE nofault
 //   afodrive-trace check TRACE above T0 T1 LIMIT MAX_SECONDS  time with |omega_hat - omega_m| > LIMIT
+//   afodrive-trace compare REFERENCE RUN [--plot OUT.png]    regression bands (docs/testing.md)
 // Exit code 0 when the check holds, 1 when it does not, 2 for bad input.
 #include <CLI/CLI.hpp>
 
@@ -13,6 +14,7 @@
 
 #include "config/config_error.h"
 #include "hal_host/trace.h"
+#include "hal_host/trace_compare.h"
 #include "hal_host/trace_stats.h"
 
 using namespace afo::host;
@@ -27,7 +29,28 @@ int main(int argc, char** argv) {
   check->add_option("--smooth", smooth, "moving-mean window [s], 0 = none");
   check->add_option("trace", path, "trace CSV")->required();
   check->add_option("args", args, "check and its arguments")->required();
+  std::string ref_path, run_path, plot_path;
+  auto* compare = app.add_subcommand("compare", "compare a run with a reference trace within tolerance bands");
+  compare->add_option("reference", ref_path, "reference trace (e.g. tests/traces/NAME.csv)")->required();
+  compare->add_option("run", run_path, "trace to check")->required();
+  compare->add_option("--plot", plot_path, "also plot the run over the reference (PNG)");
   CLI11_PARSE(app, argc, argv);
+
+  if (compare->parsed()) {
+    try {
+      const CompareResult r = compare_traces(read_trace(ref_path), read_trace(run_path), default_compare_options());
+      std::printf("%s\n", r.message().c_str());
+      if (!plot_path.empty()) {
+        const std::string cmd = "/usr/bin/python3 " + std::string(AFO_SOURCE_DIR) + "/tools/plot_trace.py '" + run_path +
+                                "' '" + plot_path + "' --overlay '" + ref_path + "' --title 'run (solid) vs reference (dashed)'";
+        if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "afodrive-trace: plot failed\n");
+      }
+      return r.ok ? 0 : 1;
+    } catch (const afo::cfg::ConfigError& e) {
+      std::cerr << "afodrive-trace: " << e.what() << "\n";
+      return 2;
+    }
+  }
 
   Trace raw;
   try {

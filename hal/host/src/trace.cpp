@@ -20,12 +20,12 @@ const std::vector<std::string>& trace_columns() {
   return c;
 }
 
-TraceWriter::TraceWriter(const std::string& path, const std::vector<std::string>& columns)
+TraceWriter::TraceWriter(const std::string& path, const std::vector<std::string>& columns, int precision)
     : path_(path), partial_(path + ".partial"), out_(partial_), ncols_(columns.size()) {
   if (!out_) throw std::runtime_error("cannot write trace " + partial_);
   for (size_t k = 0; k < columns.size(); ++k) out_ << (k ? "," : "") << columns[k];
   out_ << "\n";
-  out_ << std::setprecision(9);
+  out_ << std::setprecision(precision);
 }
 
 TraceWriter::~TraceWriter() {

@@ -10,11 +10,12 @@ namespace afo::host {
 
 // The columns every trace carries, in this order (issue 2 fixes the first nineteen).
 const std::vector<std::string>& trace_columns();
+constexpr size_t kFixedTraceColumns = 19;  // t .. fault: what a regression trace keeps
 
 // Writes to PATH.partial and renames to PATH on close(): a run that fails leaves no half trace.
 class TraceWriter {
  public:
-  TraceWriter(const std::string& path, const std::vector<std::string>& columns);
+  TraceWriter(const std::string& path, const std::vector<std::string>& columns, int precision = 9);
   ~TraceWriter();
   void row(const std::vector<double>& values);
   void close();
