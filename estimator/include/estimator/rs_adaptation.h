@@ -44,7 +44,7 @@ struct RsAdaptationParams {
   T min_torque_current;   // |i_q| threshold [pu]
   T min_stator_frequency; // |omega_e| threshold [pu]
   T min_current_sq;       // |i_hat|^2 floor for the normalisation
-  T max_speed_change;     // freeze while the filtered |omega_hat change| per step exceeds this [pu]:
+  T max_speed_change;     // freeze while |filtered omega_hat change per step| exceeds this [pu]:
                           // both laws assume a quasi-steady state
   T change_filter;        // h / tau of that filter
 };
@@ -55,7 +55,7 @@ struct RsAdaptationState {
   T estimate;   // Rs_hat [pu]
   bool active;  // integrating this step
   bool at_limit;
-  T speed_change;  // filtered |omega_hat(k) - omega_hat(k-1)| [pu]
+  T speed_change;  // low-pass of omega_hat(k) - omega_hat(k-1) [pu per step]
   RsAdaptationState() : integral(T(0.0f)), estimate(T(0.0f)), active(false), at_limit(false), speed_change(T(0.0f)) {}
 };
 
@@ -81,9 +81,10 @@ inline void rs_adaptation_step(const RsAdaptationParams<T>& p, RsAdaptationState
                                const num::Complex<T>& e, const num::Complex<T>& i_hat, bool enabled,
                                T torque_current, T stator_frequency, const RsErrorDirections<T>& dir,
                                T speed_change) {
-  s.speed_change = s.speed_change + p.change_filter * (num::abs(speed_change) - s.speed_change);
+  // Mean acceleration of the estimate (a low-pass of its signed change: noise averages out).
+  s.speed_change = s.speed_change + p.change_filter * (speed_change - s.speed_change);
   s.active = enabled && num::abs(torque_current) > p.min_torque_current &&
-             num::abs(stator_frequency) > p.min_stator_frequency && !(s.speed_change > p.max_speed_change);
+             num::abs(stator_frequency) > p.min_stator_frequency && !(num::abs(s.speed_change) > p.max_speed_change);
   // Signal whose positive value means "Rs_hat too low" (Rs - Rs_hat > 0).
   T rs_error = T(0.0f);
   if (s.active) {
