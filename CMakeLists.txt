@@ -6,8 +6,6 @@ project(afodrive VERSION 0.1.0 LANGUAGES C CXX)
 
 option(AFO_HOST_TOOLS "Build host plant, tools and tests (off for target builds)" ON)
 option(AFO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-set(AFO_SCALAR "float" CACHE STRING "Scalar type of the firmware math: float or fixed")
-set_property(CACHE AFO_SCALAR PROPERTY STRINGS float fixed)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AfoWarnings)
@@ -36,6 +34,7 @@ add_subdirectory(estimator)   # adaptive flux observer, speed and Rs adaptation 
 add_subdirectory(control)     # transforms, PI, IFOC, SVPWM (links numeric only)
 add_subdirectory(hal)         # HAL interface headers (+ hal/host when host tools are on)
 add_subdirectory(firmware)    # ISR glue, state machine, protection, scaling
+include(AfoTarget)            # target-only parts (hal/cortex_m with the arm-none-eabi toolchain)
 
 if(AFO_HOST_TOOLS)
   add_subdirectory(config)      # TOML motor/scenario/design files -> typed structs, with file:line:key errors

@@ -3,8 +3,10 @@
 #   make test   the same set-up, then every test through CTest
 #   make bench  benchmarks (not part of make test)
 DEB_PACKAGES := cmake make g++ libeigen3-dev libsundials-dev libtomlplusplus-dev libcli11-dev \
-                libgtest-dev python3-matplotlib python3-numpy
+                libgtest-dev python3-matplotlib python3-numpy \
+                gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+SHELL := /bin/bash
 PRESET ?= release
 
 .PHONY: deps configure build demo test test-asan bench update-traces clean
@@ -34,14 +36,18 @@ build: configure
 demo: build
 	./build/$(PRESET)/tools/afodrive-hil scenarios/default.toml --out out
 
+# CTest prints skipped tests after its summary; the summary line is repeated last.
 test: build
-	ctest --preset $(PRESET) -j$(JOBS)
+	@set -o pipefail; ctest --preset $(PRESET) -j$(JOBS) 2>&1 | tee build/$(PRESET)/ctest.log; \
+	  status=$$?; grep -E "tests passed|tests failed" build/$(PRESET)/ctest.log | tail -1; exit $$status
 
 test-asan:
 	$(MAKE) test PRESET=asan
 
 bench: build
 	./build/$(PRESET)/tools/afodrive-bench
+	./build/$(PRESET)/plant_sim/afo_bench_plant
+	./build/$(PRESET)/tests/pil/afo-pil-bench
 
 # Re-record the committed regression traces (tests/traces/), after an intended change: the diff
 # of those files is then part of the review.
