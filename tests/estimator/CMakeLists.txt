@@ -1,0 +1,4 @@
+add_executable(test_estimator test_discretisation.cpp)
+target_link_libraries(test_estimator PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
+target_compile_definitions(test_estimator PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_estimator DISCOVERY_TIMEOUT 60)
