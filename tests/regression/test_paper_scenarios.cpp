@@ -68,9 +68,8 @@ std::vector<Check> must_show(const std::string& name, bool ideal, const Trace& r
 }
 
 // Scenarios whose must-show figures are not met yet (measured figures in docs/results.md).
-const std::set<std::string> kKnownShortfalls = {
-    "paper_fig11_zero_speed_rs_mismatch", "paper_fig11_zero_speed_rs_mismatch_ideal",
-    "paper_fig12_reversal_3", "paper_fig13_reversal_1"};
+const std::set<std::string> kKnownShortfalls = {"paper_fig11_zero_speed_rs_mismatch",
+                                                "paper_fig11_zero_speed_rs_mismatch_ideal"};
 
 struct Case {
   std::string base;

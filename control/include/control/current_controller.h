@@ -29,20 +29,33 @@ struct CurrentControllerState {
 };
 
 // omega_e in per unit of omega_b; v_max: radius of the available voltage circle [pu].
+//
+// Voltage limit: the whole vector (PI output plus decoupling) is scaled onto the circle, keeping
+// its direction. A d-axis priority would hand the whole circle to the d-axis whenever the
+// decoupling term -omega_e L_sigma i_q is large, which happens in field weakening when
+// generating, and the q-axis would lose control of the torque. While the vector is limited each
+// integrator only moves in the direction that shrinks its axis's voltage (anti-windup).
 template <typename T>
 inline num::Complex<T> current_control(const CurrentControllerParams<T>& p, CurrentControllerState<T>& s,
                                        const num::Complex<T>& i_ref, const num::Complex<T>& i_dq,
                                        T omega_e, T lam_r, T v_max, bool& saturated) {
   const T ff_d = -omega_e * p.x_sigma * i_ref.im;
   const T ff_q = omega_e * (p.x_sigma * i_ref.re + p.lm_over_lr * lam_r);
-  // d has priority (it holds the flux); q gets what is left of the voltage circle.
-  bool sat_d = false, sat_q = false;
-  const T v_d = pi_step(p.pi, s.d, i_ref.re - i_dq.re, -v_max - ff_d, v_max - ff_d, sat_d) + ff_d;
-  const T v_d_abs = num::abs(v_d);
-  const T v_q_room = v_d_abs < v_max ? num::sqrt(v_max * v_max - v_d * v_d) : T(0.0f);
-  const T v_q = pi_step(p.pi, s.q, i_ref.im - i_dq.im, -v_q_room - ff_q, v_q_room - ff_q, sat_q) + ff_q;
-  saturated = sat_d || sat_q;
-  return num::Complex<T>(v_d, v_q);
+  const T e_d = i_ref.re - i_dq.re;
+  const T e_q = i_ref.im - i_dq.im;
+  num::Complex<T> v(p.pi.kp * e_d + s.d.integral + ff_d, p.pi.kp * e_q + s.q.integral + ff_q);
+  const T mag2 = num::norm2(v);
+  saturated = mag2 > v_max * v_max;
+  if (saturated) {
+    const T scale = num::div(v_max, num::sqrt(mag2));
+    v = v * scale;
+  }
+  const T inc_d = p.pi.ki_step * e_d;
+  const T inc_q = p.pi.ki_step * e_q;
+  const T i_max = T(2.0f) * v_max;
+  if (!saturated || inc_d * v.re < T(0.0f)) s.d.integral = num::clamp(s.d.integral + inc_d, -i_max, i_max);
+  if (!saturated || inc_q * v.im < T(0.0f)) s.q.integral = num::clamp(s.q.integral + inc_q, -i_max, i_max);
+  return v;
 }
 
 }  // namespace ctl

@@ -116,7 +116,10 @@ afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& m, const 
   c.control.max_accel = 0.0f;
   c.control.magnetise_time = static_cast<float>(std::max(0.1, 8.0 * m.t_r()));
   c.control.voltage_margin = 0.95f;
-  c.control.deadtime_current_band = static_cast<float>(0.05 * m.max_current / 2.5);
+  // Width of the smooth dead-time characteristic: 5 mA for the paper motor (scaled with the
+  // current rating). Measured on paper_fig12/13 (realistic): 2-15 mA give 0.22-0.28 rad/s worst
+  // segment error at 3 rad/s, 25 mA 0.33, 50 mA 0.40, 100 mA 0.79 (docs/results.md).
+  c.control.deadtime_current_band = static_cast<float>(0.005 * m.max_current / 2.5);
   c.control.deadtime_compensation = inv.dead_time > 0.0 || inv.device_drop > 0.0;
   c.control.encoder_bandwidth = 300.0f;
   c.control.fw_design_torque = static_cast<float>(0.5 * m.rated_torque);
@@ -279,6 +282,8 @@ Scenario load_scenario(const std::string& path) {
     if (t->has("max_accel")) ctl.max_accel = static_cast<float>(t->non_negative("max_accel", "rad/s^2"));
     if (t->has("magnetise_time")) ctl.magnetise_time = static_cast<float>(t->positive("magnetise_time", "s"));
     if (t->has("deadtime_compensation")) ctl.deadtime_compensation = t->boolean_or("deadtime_compensation", true);
+    if (t->has("deadtime_current_band"))
+      ctl.deadtime_current_band = static_cast<float>(t->positive("deadtime_current_band", "A"));
     if (t->has("speed_decimation")) {
       long long d = t->integer("speed_decimation");
       if (d < 1 || d > 100) t->fail("speed_decimation", "must be in [1, 100]");
