@@ -10,3 +10,5 @@ target_compile_definitions(afodrive-bench PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE
 add_executable(afodrive-trace trace/afodrive_trace.cpp)
 target_link_libraries(afodrive-trace PRIVATE afo_hal_host CLI11::CLI11 afo_warnings)
 target_compile_definitions(afodrive-trace PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(afodrive-replay replay/afodrive_replay.cpp)
+target_link_libraries(afodrive-replay PRIVATE afo_hal_host CLI11::CLI11 afo_warnings)
