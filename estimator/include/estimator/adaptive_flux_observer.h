@@ -8,10 +8,10 @@
 // measured currents enter without a rotation. The price is that in steady state the states are
 // sinusoids at omega_e, up to 500 rad/s electrical, which the discretisation must follow.
 //
-// Discretisation: the model is linear for a step in which v, the measured current and the
-// estimates are held, x' = F x + g with F = A_hat + [k_c; k_f] C. Its exact solution over a step
-// is x+ = x + (e^{Fh} - I) F^-1 (F x + g); this is evaluated as the truncated series
-//   x+ = x + f0 + f1/2! + f2/3! + ...,   f0 = h (F x + g),  f_{m+1} = (F h) f_m,
+// Discretisation: the model is linear for a step in which v, the correction K (i_hat - i) and
+// the estimates are held, x' = A_hat x + g. Its exact solution over a step is
+// x+ = x + (e^{Ah} - I) A^-1 (A x + g); this is evaluated as the truncated series
+//   x+ = x + f0 + f1/2! + f2/3! + ...,   f0 = h (A x + g),  f_{m+1} = (A h) f_m,
 // i.e. the Taylor expansion of the matrix exponential to order `order` (1 = forward Euler). With
 // |F h| <= 0.25 at 500 rad/s the third-order truncation error is below 2e-4 per step, and it
 // damps (not amplifies) a pure rotation, unlike forward Euler and the second order. Because the
@@ -160,12 +160,22 @@ inline void observer_step(const ObserverParams<T>& p, ObserverState<T>& s, const
   // Observer matrix at the new estimates, eq. (4) with the gain of eq. (10) and flux rows.
   const detail::ObserverMatrix<T> f = detail::observer_matrix(p, s.speed.estimate, s.rs.estimate);
   const ObserverGain<T> gain = f.gain;
+  // The model part alone (A_hat): the series below propagates it exactly for the held voltage.
+  detail::ObserverMatrix<T> a = f;
+  a.f11 = f.f11 - gain.current_row;
+  a.f21 = f.f21 - gain.flux_row;
 
-  // f0 = h (F x + g), g = [b v - k_c i; -k_f i]  (the gain acts on i_hat - i).
+  // f0 = h (A_hat x + B v + K (i_hat - i)): the correction is held over the step like the
+  // voltage. Holding only the measured current while letting i_hat rotate inside the step (the
+  // correction inside the exponential) leaves a non-zero correction at the exact steady state and
+  // biases the speed by an amount proportional to |K| omega_e h (measured -0.18 rad/s at
+  // 30 rad/s, 50 % load with the stabilised gain); with the correction held, an exact steady
+  // state has zero innovation and stays exact.
+  const num::Complex<T> innovation = s.i_hat - in.i_meas;
   num::Complex<T> d1, d2;
-  detail::apply(f, s.i_hat, s.lam_hat, d1, d2);
-  d1 = d1 + m.b * in.v_applied - gain.current_row * in.i_meas;
-  d2 = d2 - gain.flux_row * in.i_meas;
+  detail::apply(a, s.i_hat, s.lam_hat, d1, d2);
+  d1 = d1 + m.b * in.v_applied + gain.current_row * innovation;
+  d2 = d2 + gain.flux_row * innovation;
 
   num::Complex<T> i_next = s.i_hat + d1;
   num::Complex<T> lam_next = s.lam_hat + d2;
@@ -173,7 +183,7 @@ inline void observer_step(const ObserverParams<T>& p, ObserverState<T>& s, const
   static const float kInverseFactorial[5] = {1.0f, 1.0f, 0.5f, 0.166666667f, 0.0416666667f};
   for (int16_t term = 2; term <= p.order && term <= 4; ++term) {
     num::Complex<T> e1, e2;
-    detail::apply(f, d1, d2, e1, e2);
+    detail::apply(a, d1, d2, e1, e2);
     d1 = e1;
     d2 = e2;
     const T c = T(kInverseFactorial[term]);
