@@ -12,3 +12,14 @@ target_link_libraries(afodrive-trace PRIVATE afo_hal_host CLI11::CLI11 afo_warni
 target_compile_definitions(afodrive-trace PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_executable(afodrive-replay replay/afodrive_replay.cpp)
 target_link_libraries(afodrive-replay PRIVATE afo_hal_host CLI11::CLI11 afo_warnings)
+
+# Issue 5: afodrive-sweep (speed x load grid of closed-loop steady states); afo_sweep is the
+# reusable part (tests/sweep).
+add_library(afo_sweep STATIC sweep/sweep.cpp)
+target_include_directories(afo_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sweep)
+target_link_libraries(afo_sweep PUBLIC afo_hal_host PRIVATE afo_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(afo_sweep PUBLIC Threads::Threads)
+add_executable(afodrive-sweep sweep/afodrive_sweep.cpp)
+target_link_libraries(afodrive-sweep PRIVATE afo_sweep CLI11::CLI11 afo_warnings)
+target_compile_definitions(afodrive-sweep PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
