@@ -3,6 +3,7 @@
 // to the closed loop), and by the Cortex-M4F image under QEMU (compared with the host replay;
 // skipped with the reason when the cross toolchain or QEMU is missing).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -17,7 +18,10 @@ using afo::host::ReplayOutputs;
 
 constexpr double kSeconds = 1.0;  // calibration, magnetising, the speed step at 0.5 s
 
-std::string temp(const std::string& name) { return testing::TempDir() + "afo_pil_" + name; }
+// Per process: ctest runs the cases of this file in parallel processes.
+std::string temp(const std::string& name) {
+  return testing::TempDir() + "afo_pil_" + std::to_string(::getpid()) + "_" + name;
+}
 
 class Pil : public testing::Test {
  protected:

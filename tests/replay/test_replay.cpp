@@ -8,6 +8,7 @@
 //     column orders, '#' lines, CRLF), and a reordered copy of the recorded trace.
 //  3. Rejections: decimated trace, missing columns, bad cells, a gap in t; the tool's exit codes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <array>
@@ -33,7 +34,10 @@ using afo::cfg::ConfigError;
 namespace {
 
 std::string src(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + "/" + rel; }
-std::string tmp(const std::string& name) { return testing::TempDir() + "replay_" + name; }
+// Per process: ctest runs the cases of this file in parallel processes.
+std::string tmp(const std::string& name) {
+  return testing::TempDir() + "replay_" + std::to_string(::getpid()) + "_" + name;
+}
 
 const char* kScenario = "scenarios/paper_fig12_reversal_3_ideal.toml";
 

@@ -73,10 +73,10 @@ int main(int argc, char** argv) {
   std::printf("simulated     %.3f s in %.2f s wall (%.1fx real time), %llu periods, %.2f solver steps/period\n",
               s.simulated, s.wall_seconds, s.simulated / s.wall_seconds, static_cast<unsigned long long>(s.periods),
               s.periods ? static_cast<double>(s.solver_steps) / static_cast<double>(s.periods) : 0.0);
-  std::printf("speed error   final 0.5 s: rms %.4f rad/s, max %.4f rad/s (omega_m - omega_ref)\n", s.final_tracking_rms,
+  std::printf("speed error   final window: rms %.4f rad/s, max %.4f rad/s (omega_m - omega_ref)\n", s.final_tracking_rms,
               s.final_tracking_max);
   std::printf("estimate      max |omega_hat_obs - omega_m| while running: %.4f rad/s\n", s.max_estimate_error);
-  std::printf("currents      peak phase %.3f A, rms final 0.5 s %.3f A\n", s.peak_phase_current, s.rms_phase_current);
+  std::printf("currents      peak phase %.3f A, rms over the final window %.3f A\n", s.peak_phase_current, s.rms_phase_current);
   if (s.fault) std::printf("TRIP          %s (code %d) at t = %.4f s\n", fault_name(s.fault), s.fault, s.fault_time);
   else std::printf("trip          none\n");
   std::printf("trace         %s\n", trace_path.c_str());

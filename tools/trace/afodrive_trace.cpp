@@ -4,7 +4,7 @@
 //   afodrive-trace check TRACE window T0 T1 EXPR OP LIMIT     EXPR: abs_err_hat abs_track abs_omega rs_rel_err
 //   afodrive-trace check TRACE nofault
 //   afodrive-trace check TRACE above T0 T1 LIMIT MAX_SECONDS  time with |omega_hat - omega_m| > LIMIT
-//   afodrive-trace compare REFERENCE RUN [--plot OUT.png]    regression bands (docs/testing.md)
+//   afodrive-trace compare REFERENCE RUN [--plot OUT.png]    regression bands (docs/architecture.md)
 // Exit code 0 when the check holds, 1 when it does not, 2 for bad input.
 #include <CLI/CLI.hpp>
 

@@ -3,7 +3,7 @@
 // Synchronous-frame current controller: two PIs on i_d and i_q with cross-coupling decoupling
 // and back-EMF feedforward, limited to the inverter's voltage circle with anti-windup.
 //
-// Design (docs/control.md): internal-model control of the stator transient circuit
+// Design (docs/equations.md): internal-model control of the stator transient circuit
 // L_sigma di/dt = v - R_sigma i - (coupling), R_sigma = Rs + Rr (Lm/Lr)^2, at bandwidth alpha_c:
 //   kp = alpha_c L_sigma,  ki = alpha_c R_sigma.
 // The coupling terms of the machine in the field frame (math.md section 3, written for the stator

@@ -5,7 +5,7 @@
 // Below the field-weakening speed omega_fw the flux is rated. Above it the flux falls as
 // omega_fw / |omega_e| (constant-power region) so that the back-EMF stays inside the voltage the
 // inverter can produce; omega_fw is designed at init from the steady-state stator voltage at
-// rated flux and the design torque (docs/control.md). A slow voltage-feedback loop trims the
+// rated flux and the design torque (docs/equations.md). A slow voltage-feedback loop trims the
 // flux further when the current controller still runs out of voltage (parameter error, low DC
 // link), and releases it again when voltage is available.
 #include "numeric/scalar.h"

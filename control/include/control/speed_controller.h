@@ -1,6 +1,6 @@
 #ifndef AFODRIVE_CONTROL_SPEED_CONTROLLER_H
 #define AFODRIVE_CONTROL_SPEED_CONTROLLER_H
-// Speed PI producing the torque reference. Design (docs/control.md): for the mechanics
+// Speed PI producing the torque reference. Design (docs/equations.md): for the mechanics
 // J d omega_m/dt = T_e - T_L, a PI  T* = kp e + ki int e  gives the characteristic polynomial
 // J s^2 + kp s + ki; a double pole at -alpha_s gives kp = 2 alpha_s J, ki = alpha_s^2 J.
 // Signals in per unit (torque of T_b = 1.5 p_p psi_b I_b, speed of omega_b electrical).

@@ -63,7 +63,9 @@ const char* to_string(GainDesign g) {
 }
 
 double default_slip_margin(const cfg::MotorParams& m) {
-  return 2.0 * m.rr * m.rated_torque / (1.5 * m.pole_pairs * m.rated_flux * m.rated_flux);
+  // The firmware's default (hal/host default_drive_config, firmware/drive_params.h): 1.2 x the
+  // slip at its torque limit of 2 x rated torque, at rated flux.
+  return 1.2 * 2.0 * m.rr * m.rated_torque / (1.5 * m.pole_pairs * m.rated_flux * m.rated_flux);
 }
 
 Gains observer_gains(const cfg::MotorParams& m, GainDesign design, double k, double omega_r_hat,

@@ -61,7 +61,7 @@ struct EstimatorDesign {
   float pole_factor;         // k
   float slip_margin;         // m in the stabilised design
   int16_t order;             // discretisation order (1 = forward Euler)
-  float speed_kp;            // [rad/s elec per A/Wb] on eps_n = eps/|lam|^2 (docs/estimator.md)
+  float speed_kp;            // [rad/s elec per A/Wb] on eps_n = eps/|lam|^2 (docs/equations.md)
   float speed_ki;            // [rad/s^2 elec per A/Wb]
   int16_t rs_law;            // est::RsAdaptationLaw: 0 Popov eq. (35), 1 decoupled (default)
   float rs_kp;               // decoupled: [dimensionless, Rs_hat += kp dRs_est]; Popov: [ohm]

@@ -92,7 +92,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.magnetise_steps = static_cast<int32_t>(c.control.magnetise_time / h);
   p.speed_decimation = c.control.speed_decimation > 0 ? c.control.speed_decimation : 1;
 
-  // Current loop: IMC design kp = a L_sigma, ki = a R_sigma (docs/control.md). The loop has a
+  // Current loop: IMC design kp = a L_sigma, ki = a R_sigma (docs/equations.md). The loop has a
   // delay of 1.5 h (one period of computation, half a period of PWM averaging), which turns the
   // ideal response a/(s + a) into about e^{-1.5 h s} a/(s + a): a time constant of 1/a + 1.5 h.
   // Designing with a = alpha_c / (1 - 1.5 h alpha_c) keeps the stated bandwidth alpha_c.
@@ -104,7 +104,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.current.x_sigma = T(b.speed * l_sigma * z_to_pu);
   p.current.lm_over_lr = T(m.lm / m.lr);
 
-  // Speed loop: double pole at -alpha_s for J s^2 + kp s + ki (docs/control.md), in per unit:
+  // Speed loop: double pole at -alpha_s for J s^2 + kp s + ki (docs/equations.md), in per unit:
   // torque T_b per mechanical speed omega_b/p_p.
   const float h_speed = h * static_cast<float>(p.speed_decimation);
   const float a_s = c.control.speed_bandwidth;
@@ -185,7 +185,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   const float slip_max = m.rr * c.control.torque_limit / (1.5f * pp * m.rated_flux * m.rated_flux);
   p.observer.slip_margin_step = T(e.slip_margin * slip_max * h);
   p.observer.order = e.order;
-  // eps_n' = eps_n psi_b / I_b and omega' = omega / omega_b (docs/estimator.md).
+  // eps_n' = eps_n psi_b / I_b and omega' = omega / omega_b (docs/equations.md).
   const float speed_gain_scale = b.current / (b.flux * b.speed);
   p.observer.speed.kp = T(e.speed_kp * speed_gain_scale);
   p.observer.speed.ki_step = T(e.speed_ki * speed_gain_scale * h);

@@ -1,6 +1,6 @@
 #ifndef AFODRIVE_FIRMWARE_FAULTS_H
 #define AFODRIVE_FIRMWARE_FAULTS_H
-// Fault codes latched by the drive (docs/reliability.md). Every trip turns the PWM off in the
+// Fault codes latched by the drive (docs/firmware.md). Every trip turns the PWM off in the
 // ISR that detects it and stays latched until an explicit clear with the run command off.
 namespace afo {
 namespace fw {

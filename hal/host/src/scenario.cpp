@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "config/toml_reader.h"
 
@@ -56,7 +57,7 @@ afo::plant::LoadTerm read_load(const TableView& t) {
   } else if (kind == "passive") {
     l.kind = K::passive;
     l.torque = t.non_negative("torque", "N m");
-    l.speed_band = t.number_or("speed_band", 0.05);
+    l.speed_band = t.has("speed_band") ? t.positive("speed_band", "rad/s") : 0.05;
   } else if (kind == "step") {
     l.kind = K::step;
     l.torque = t.number("torque");
@@ -108,7 +109,7 @@ afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& m, const 
   c.board.encoder_lines = static_cast<int16_t>(sen.encoder_lines);
   c.board.calibration_samples = 256;
 
-  // Control design targets (docs/control.md).
+  // Control design targets (docs/equations.md).
   c.control.current_bandwidth = static_cast<float>(2.0 * kPi * 250.0);
   c.control.speed_bandwidth = 20.0f;
   c.control.speed_decimation = 1;
@@ -124,7 +125,7 @@ afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& m, const 
   c.control.encoder_bandwidth = 300.0f;
   c.control.fw_design_torque = static_cast<float>(0.5 * m.rated_torque);
 
-  // Estimator (docs/estimator.md).
+  // Estimator (docs/equations.md).
   c.estimator.gain_design = 2;  // stabilised
   c.estimator.pole_factor = 1.0f;
   c.estimator.slip_margin = 1.2f;
@@ -162,13 +163,8 @@ Scenario load_scenario(const std::string& path) {
   s.duration = sc.positive("duration", "s");
   std::string motor_file = afo::cfg::resolve_relative(path, sc.string("motor"));
   afo::cfg::MotorParams motor;
-  try {
-    motor = afo::cfg::load_motor_file(motor_file);
-  } catch (const afo::cfg::ConfigError& e) {
-    throw;  // already names the motor file, line and key
-  } catch (const std::exception&) {
-    sc.fail("motor", "cannot read motor file " + motor_file);
-  }
+  if (!std::ifstream(motor_file).good()) sc.fail("motor", "cannot open motor file " + motor_file);
+  motor = afo::cfg::load_motor_file(motor_file);  // its errors name the motor file, line and key
   s.plant.motor = motor;
   std::string mode = sc.string_or("mode", "sensorless");
 
@@ -222,8 +218,10 @@ Scenario load_scenario(const std::string& path) {
     if (lines < 16 || lines > 16384) t->fail("encoder_lines", "must be in [16, 16384]");
     sen.encoder_lines = static_cast<int>(lines);
   }
-  if (sen.vdc_full_scale <= inv.dc.vdc_nominal)
-    root.table("sensors").fail("vdc_full_scale", "must exceed the nominal DC-link voltage");
+  if (sen.vdc_full_scale <= inv.dc.vdc_nominal) {
+    if (auto t = root.optional_table("sensors")) t->fail("vdc_full_scale", "must exceed the nominal DC-link voltage");
+    root.table("inverter").fail("vdc", "must be below the DC-link ADC full scale (sensors.vdc_full_scale, default 800 V)");
+  }
 
   // Mechanics and load.
   if (auto t = root.optional_table("mechanics")) {
@@ -276,7 +274,11 @@ Scenario load_scenario(const std::string& path) {
   }
   if (auto t = root.optional_table("control")) {
     auto& ctl = s.drive.control;
-    if (t->has("current_bandwidth")) ctl.current_bandwidth = static_cast<float>(t->positive("current_bandwidth", "rad/s"));
+    if (t->has("current_bandwidth")) {
+      // The delay-aware design (firmware/drive_params.h) needs alpha_c < 1/(1.5 h); keep margin.
+      const double limit = 0.5 / (1.5 / inv.pwm_frequency);
+      ctl.current_bandwidth = static_cast<float>(t->in_range("current_bandwidth", 1.0, limit, "rad/s"));
+    }
     if (t->has("speed_bandwidth")) ctl.speed_bandwidth = static_cast<float>(t->positive("speed_bandwidth", "rad/s"));
     if (t->has("torque_limit")) ctl.torque_limit = static_cast<float>(t->positive("torque_limit", "N m"));
     if (t->has("max_accel")) ctl.max_accel = static_cast<float>(t->non_negative("max_accel", "rad/s^2"));

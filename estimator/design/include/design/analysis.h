@@ -52,7 +52,8 @@ struct Gains {
 // Uses estimator/observer_gain.h (plan_observer_gain + observer_gain) with h = 1 and unit bases.
 // slip_margin [rad/s electrical]: the stabilised design keeps its full speed term (beta = 1) up to
 // |omega_r| = slip_margin and then relaxes it so the regenerating band stays beyond that slip.
-// Negative: default_slip_margin(m) = 2 x the rated slip frequency at rated flux.
+// Negative: default_slip_margin(m) = 1.2 x the slip at 2 x rated torque and rated flux (the
+// firmware default).
 double default_slip_margin(const cfg::MotorParams& m);
 Gains observer_gains(const cfg::MotorParams& m, GainDesign design, double k, double omega_r_hat,
                      double rs_hat, double slip_margin = -1.0);

@@ -37,9 +37,10 @@ struct Scenario {
 // Reads a scenario file (and the motor file it names); throws afo::cfg::ConfigError.
 Scenario load_scenario(const std::string& path);
 
-// The firmware configuration designed from the motor and board: current-loop and speed-loop
-// gains from stated bandwidths, estimator gains from the design rule (docs/control.md,
-// docs/estimator.md). Scenario files override single values.
+// The firmware configuration for the motor and board: current-loop and speed-loop gains designed
+// from stated bandwidths (docs/equations.md); the speed-adaptation gains are the product's
+// chosen values, checked over the operating range with afodrive-design (docs/results.md: the
+// tool's slowest-eigenvalue rule gives gains too low for low speed). Scenario files override.
 afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& motor, const afo::plant::PlantConfig& plant);
 
 }  // namespace afo::host

@@ -20,7 +20,7 @@ struct CompareOptions {
   double time_shift = 2e-3;  // [s]
 };
 
-// The bands used for the committed paper-scenario traces (docs/testing.md).
+// The bands used for the committed paper-scenario traces (docs/architecture.md).
 CompareOptions default_compare_options();
 
 struct CompareResult {
