@@ -62,6 +62,10 @@ DesignSpec load_design_file(const std::string& path) {
   if (auto t = root.optional_table("adaptation")) {
     if (t->has("bandwidth")) d.bandwidth = t->positive("bandwidth", "rad/s");
     if (t->has("ki_over_kp")) d.ki_over_kp = t->positive("ki_over_kp", "1/s");
+    if (t->has("kp") || t->has("ki")) {
+      d.given_kp = t->positive("kp", "rad/s per A/Wb");
+      d.given_ki = t->positive("ki", "rad/s^2 per A/Wb");
+    }
     if (t->has("reference_speed")) d.reference_speed = t->positive("reference_speed", "rad/s mech");
     if (t->has("reference_load")) d.reference_load = t->number("reference_load");
   }

@@ -229,13 +229,27 @@ int main(int argc, char** argv) {
   // 4. PI design at the reference point, margins over speed ------------------------------------
   const OperatingPoint ref = c.op(spec.reference_speed, spec.reference_load);
   const TransferFunction tf_ref = transfer_function(normalised(c.lin(spec.gain, ref)));
-  const PiDesign pi = design_pi(tf_ref, spec.bandwidth, spec.ki_over_kp);
+  const bool given = spec.given_kp > 0.0;
+  PiDesign pi;
+  if (given) {
+    pi.kp = spec.given_kp;
+    pi.ki = spec.given_ki;
+    pi.slowest = margins(tf_ref, pi.kp, pi.ki).slowest;
+    pi.reached = true;
+  } else {
+    pi = design_pi(tf_ref, spec.bandwidth, spec.ki_over_kp);
+  }
   const Margins mg_ref = margins(tf_ref, pi.kp, pi.ki);
-  md << "## 4. Speed-adaptation PI (on eps_n = eps/|lam_hat|^2)\n\n"
-     << "Design rule: Ki = " << spec.ki_over_kp << " Kp, slowest closed-loop eigenvalue at "
-     << spec.reference_speed << " rad/s, " << spec.reference_load << " N m = -" << spec.bandwidth
-     << " 1/s.\n\n"
-     << (pi.reached ? "Target reached" : "TARGET NOT REACHABLE with this ratio; best possible used")
+  md << "## 4. Speed-adaptation PI (on eps_n = eps/|lam_hat|^2)\n\n";
+  if (given)
+    md << "Gains given by the design file ([adaptation] kp, ki), verified here at "
+       << spec.reference_speed << " rad/s, " << spec.reference_load << " N m.\n\n";
+  else
+    md << "Design rule: Ki = " << spec.ki_over_kp << " Kp, slowest closed-loop eigenvalue at "
+       << spec.reference_speed << " rad/s, " << spec.reference_load << " N m = -" << spec.bandwidth
+       << " 1/s.\n\n";
+  md
+     << (given ? "Gains" : pi.reached ? "Target reached" : "TARGET NOT REACHABLE with this ratio; best possible used")
      << ": **Kp = " << pi.kp << ", Ki = " << pi.ki << "** (unnormalised on eps: Kp = "
      << pi.kp / (c.lam * c.lam) << ", Ki = " << pi.ki / (c.lam * c.lam) << "); slowest eigenvalue "
      << pi.slowest << " 1/s; gain margin x" << mg_ref.gain_low << " .. x" << mg_ref.gain_high

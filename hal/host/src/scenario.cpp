@@ -243,6 +243,11 @@ Scenario load_scenario(const std::string& path) {
     else if (method != "cvode") t->fail("method", "must be \"cvode\" or \"rk4\"");
     if (t->has("rtol")) s.plant.integrator.rtol = t->in_range("rtol", 1e-12, 1e-2, "-");
     if (t->has("rk4_step")) s.plant.integrator.rk4_step = t->in_range("rk4_step", 1e-8, 1e-4, "s");
+    if (t->has("max_order")) {
+      const long long q = t->integer("max_order");
+      if (q < 1 || q > 12) t->fail("max_order", "must be in [1, 12] (Adams)");
+      s.plant.integrator.max_order = static_cast<int>(q);
+    }
   }
   if (auto t = root.optional_table("motor_drift")) {
     s.plant.rs_drift_rel = t->number("rs_rel");
@@ -321,6 +326,31 @@ Scenario load_scenario(const std::string& path) {
     }
     if (t->has("rs_kp")) est.rs_kp = static_cast<float>(t->non_negative("rs_kp", est.rs_law ? "-" : "ohm"));
     if (t->has("rs_ki")) est.rs_ki = static_cast<float>(t->non_negative("rs_ki", est.rs_law ? "1/s" : "ohm/s"));
+    // Gains written by `afodrive-design --emit-config` (the same file a target build consumes).
+    if (t->has("gains_file")) {
+      const std::string gf = afo::cfg::resolve_relative(path, t->string("gains_file"));
+      if (!std::ifstream(gf).good()) t->fail("gains_file", "cannot open " + gf);
+      TomlReader g(gf);
+      TableView gr = g.root();
+      TableView obs = gr.table("observer");
+      const std::string design = obs.string("gain");
+      if (design == "zero") est.gain_design = 0;
+      else if (design == "pole_placement") est.gain_design = 1;
+      else if (design == "stabilised") est.gain_design = 2;
+      else obs.fail("gain", "must be one of zero, pole_placement, stabilised");
+      est.pole_factor = static_cast<float>(obs.in_range("k", 1.0, 3.0, "-"));
+      // The file gives the slip margin in rad/s electrical; the firmware holds it as a factor on
+      // the slip at its torque limit and rated flux.
+      const double slip_at_limit = motor.rr * s.drive.control.torque_limit /
+                                   (1.5 * motor.pole_pairs * motor.rated_flux * motor.rated_flux);
+      est.slip_margin = static_cast<float>(obs.positive("slip_margin", "rad/s electrical") / slip_at_limit);
+      TableView sa = gr.table("speed_adaptation");
+      est.speed_kp = static_cast<float>(sa.positive("kp", "rad/s per A/Wb"));
+      est.speed_ki = static_cast<float>(sa.positive("ki", "rad/s^2 per A/Wb"));
+      if (!sa.boolean_or("normalised", true)) sa.fail("normalised", "the firmware normalises eps by |lam_hat|^2");
+      if (auto rs = gr.optional_table("rs_adaptation")) rs->boolean_or("enabled", false);
+      g.reject_unread_keys();
+    }
     if (t->has("rs_max_accel")) est.rs_max_accel = static_cast<float>(t->positive("rs_max_accel", "rad/s^2"));
     s.rs_adaptation_start = t->number_or("rs_adaptation_start", -1.0);
   }

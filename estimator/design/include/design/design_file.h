@@ -22,6 +22,8 @@ struct DesignSpec {
   // [adaptation]
   double bandwidth = 30.0;         // [rad/s] slowest closed-loop eigenvalue at the reference point
   double ki_over_kp = 100.0;       // [1/s]
+  double given_kp = 0.0;           // > 0: gains given by the file ([adaptation] kp, ki), the rule
+  double given_ki = 0.0;           //      is not applied; the tool verifies and emits them
   double reference_speed = 150.0;  // [rad/s mech]
   double reference_load = 0.0;     // [N m]
   // [analysis]
