@@ -1,4 +1,4 @@
-add_executable(test_hil test_sensored_ifoc.cpp test_dead_time.cpp test_bad_files.cpp test_design_path.cpp)
+add_executable(test_hil test_sensored_ifoc.cpp test_dead_time.cpp test_bad_files.cpp test_design_path.cpp test_protection.cpp)
 target_link_libraries(test_hil PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 target_compile_definitions(test_hil PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AFO_HIL_BIN="$<TARGET_FILE:afodrive-hil>" AFO_DESIGN_BIN="$<TARGET_FILE:afodrive-design>")
 add_dependencies(test_hil afodrive-hil afodrive-design)

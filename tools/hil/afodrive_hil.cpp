@@ -26,6 +26,8 @@ const char* fault_name(int code) {
     case 7: return "estimator non-finite";
     case 8: return "estimator flux out of range";
     case 9: return "estimator speed out of range";
+    case 10: return "estimator diverged (current error persistently large)";
+    case 11: return "stall (torque at limit, speed not approaching the reference)";
     default: return "unknown";
   }
 }

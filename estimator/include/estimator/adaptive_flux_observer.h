@@ -37,7 +37,8 @@ enum EstimatorFault {
   kEstimatorOk = 0,
   kEstimatorNonFinite = 1,
   kEstimatorFluxOutOfRange = 2,
-  kEstimatorSpeedOutOfRange = 3
+  kEstimatorSpeedOutOfRange = 3,
+  kEstimatorDiverged = 4       // current error persistently a large fraction of the current
 };
 
 template <typename T>
@@ -50,6 +51,14 @@ struct ObserverParams {
   SpeedAdaptationParams<T> speed;
   RsAdaptationParams<T> rs;
   T max_flux_sq;          // divergence guard [pu^2]
+  // Divergence guard on the innovation: the filtered |i - i_hat|^2 / |i|^2 above
+  // divergence_ratio_sq for divergence_steps consecutive steps (while adapting) trips. A
+  // converged observer tracks the current to a few percent; one that has lost the machine (its
+  // speed estimate far from the rotor's) cannot.
+  T innovation_filter;    // h / tau
+  T divergence_ratio_sq;
+  T min_current_sq;       // floor of |i|^2 in the ratio [pu^2]
+  int32_t divergence_steps;
 };
 
 template <typename T>
@@ -70,7 +79,9 @@ struct ObserverState {
   SpeedAdaptationState<T> speed;
   RsAdaptationState<T> rs;
   EstimatorFault fault;
-  ObserverState() : fault(kEstimatorOk) {}
+  T innovation_ratio_sq;   // filtered |i - i_hat|^2 / |i|^2
+  int32_t divergence_count;
+  ObserverState() : fault(kEstimatorOk), innovation_ratio_sq(T(0.0f)), divergence_count(0) {}
 };
 
 template <typename T>
@@ -145,7 +156,14 @@ inline void observer_step(const ObserverParams<T>& p, ObserverState<T>& s, const
   // Adaptation on the innovation at k (eqs. (5)-(7) and (35)).
   s.error = in.i_meas - s.i_hat;
   const T speed_before = s.speed.estimate;
-  speed_adaptation_step(p.speed, s.speed, s.error, s.lam_hat, in.adapt_speed);
+  const bool adapting = speed_adaptation_step(p.speed, s.speed, s.error, s.lam_hat, in.adapt_speed);
+  const T ratio = num::div(num::norm2(s.error), num::max_of(num::norm2(in.i_meas), p.min_current_sq));
+  s.innovation_ratio_sq = s.innovation_ratio_sq + p.innovation_filter * (ratio - s.innovation_ratio_sq);
+  s.divergence_count = adapting && s.innovation_ratio_sq > p.divergence_ratio_sq ? s.divergence_count + 1 : 0;
+  if (s.divergence_count > p.divergence_steps) {
+    s.fault = kEstimatorDiverged;
+    return;
+  }
   const T speed_change = s.speed.estimate - speed_before;
   if (in.adapt_rs && p.rs.law == kRsLawDecoupled) {
     // Error directions at the estimates of this step (the matrix of the last prediction).

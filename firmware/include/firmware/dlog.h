@@ -29,7 +29,8 @@ enum DlogChannel {
   kDlogFluxModel = 16,    // IFOC current-model rotor flux [Wb]
   kDlogFluxRef = 17,      // [Wb]
   kDlogRsActive = 18,     // 1 while Rs adaptation integrates
-  kDlogEpsN = 19          // normalised speed-adaptation signal [pu]
+  kDlogEpsN = 19,         // normalised speed-adaptation signal [pu]
+  kDlogInnovation = 20    // filtered |i - i_hat| / |i| of the observer
 };
 
 template <typename T>
@@ -56,6 +57,7 @@ inline hal::DlogRecord make_dlog_record(const DriveParams<T>& p, const DriveStat
   r.channel[kDlogFluxRef] = num::to_float(s.flux_ref) * b.flux;
   r.channel[kDlogRsActive] = s.observer.rs.active ? 1.0f : 0.0f;
   r.channel[kDlogEpsN] = num::to_float(s.observer.speed.eps_n);
+  r.channel[kDlogInnovation] = num::to_float(num::sqrt(s.observer.innovation_ratio_sq));
   return r;
 }
 

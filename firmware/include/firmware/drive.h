@@ -76,10 +76,15 @@ struct DriveState {
   ctl::EncoderSpeedState<T> encoder;
   est::ObserverState<T> observer;
   T duty[3];
+  // stall detection
+  T stall_last_speed;
+  T stall_accel;  // filtered speed change per speed-loop step [pu]
+  int32_t stall_count;
   DriveState()
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
         theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
-        torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag(T(0.0f)), speed_ref(T(0.0f)), clipped(false) {
+        torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag(T(0.0f)), speed_ref(T(0.0f)), clipped(false),
+        stall_last_speed(T(0.0f)), stall_accel(T(0.0f)), stall_count(0) {
     for (int k = 0; k < 3; ++k) {
       offset_sum[k] = 0;
       offset[k] = 0;
@@ -108,6 +113,9 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.v_dq = num::Complex<T>();
   s.v_pending = num::Complex<T>();
   s.speed_divider = 0;
+  s.stall_last_speed = T(0.0f);
+  s.stall_accel = T(0.0f);
+  s.stall_count = 0;
 }
 
 template <typename T>
@@ -124,6 +132,7 @@ inline FaultCode estimator_fault_code(est::EstimatorFault f) {
     case est::kEstimatorNonFinite: return kFaultEstimatorNonFinite;
     case est::kEstimatorFluxOutOfRange: return kFaultEstimatorFlux;
     case est::kEstimatorSpeedOutOfRange: return kFaultEstimatorSpeed;
+    case est::kEstimatorDiverged: return kFaultEstimatorDiverged;
     default: return kFaultNone;
   }
 }
@@ -188,9 +197,25 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
       s.speed_divider = 0;
       s.speed_ref = T(cmd.speed_ref / p.base.mech_speed);
       const T k_t = p.torque_per_current_flux * lam;
-      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r,
-                                        num::max_of(-p.torque_limit, k_t * iq_lo),
-                                        num::min_of(p.torque_limit, k_t * iq_hi));
+      const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
+      const T t_hi = num::min_of(p.torque_limit, k_t * iq_hi);
+      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r, t_lo, t_hi);
+      // Stall: the speed loop at its torque limit, the speed far from the reference, and the
+      // speed not moving towards it (an accelerating drive is not stalled). This also catches an
+      // estimator that has lost the rotor while its own signals stay consistent (a demagnetised
+      // machine driven away by an overhauling load looks like an R-L load to the observer).
+      const T accel = s.omega_r - s.stall_last_speed;  // per speed-loop step [pu]
+      s.stall_last_speed = s.omega_r;
+      s.stall_accel = s.stall_accel + p.stall_filter * (accel - s.stall_accel);
+      const T error = s.speed.speed_ref_limited - s.omega_r;
+      const bool at_limit = !(s.torque_ref < t_hi * T(0.98f)) || !(s.torque_ref > t_lo * T(0.98f));
+      const bool towards = (error > zero && s.stall_accel > p.stall_min_accel) ||
+                           (error < zero && s.stall_accel < -p.stall_min_accel);
+      s.stall_count = at_limit && num::abs(error) > p.stall_speed_error && !towards ? s.stall_count + 1 : 0;
+      if (s.stall_count > p.stall_steps) {
+        trip(s, kFaultStall);
+        return false;
+      }
     }
     iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
     iq_ref = num::clamp(iq_ref, iq_lo, iq_hi);

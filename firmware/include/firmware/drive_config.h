@@ -5,6 +5,9 @@
 // filled from the motor and scenario files; on target from the header that
 // `afodrive-design --emit-config` writes. drive_params.h turns it into per-unit coefficients once,
 // at init, so the ISR never computes a design.
+// Every field must also be listed in hal/cortex_m/include/hal_cortex_m/pil_format.h
+// (visit_config), which carries the configuration to the target replay; tests/pil fails when
+// one is missing (the replay then runs with a zero in its place).
 #include <stdint.h>
 
 namespace afo {
@@ -73,12 +76,17 @@ struct EstimatorDesign {
   float rs_max_accel;                 // [rad/s^2 mech] Rs adapts only while |d omega_hat/dt| is below
   float min_flux_rel;                 // adaptation starts above this fraction of rated flux
   float max_flux_rel;                 // divergence guard, multiple of rated flux
+  float divergence_ratio;             // |i - i_hat| / |i| (filtered) that counts as lost
+  float divergence_time;              // [s] it must persist to trip
 };
 
 struct ProtectionConfig {
   float overcurrent;         // [A peak] instantaneous, any phase
   float vdc_max, vdc_min;    // [V]
   float overspeed;           // [rad/s mech], on the speed the control uses
+  float stall_speed_error;   // [rad/s mech] stall: speed error above this ...
+  float stall_min_accel;     // [rad/s^2 mech] ... not approaching the reference faster than this ...
+  float stall_time;          // [s] ... with the torque at its limit, for this long
 };
 
 struct DriveConfig {

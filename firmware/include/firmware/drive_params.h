@@ -53,6 +53,10 @@ struct DriveParams {
   T overcurrent;               // [pu]
   T vdc_max, vdc_min;          // [pu]
   T overspeed;                 // [pu electrical]
+  T stall_speed_error;         // [pu]
+  T stall_min_accel;           // [pu per speed-loop step]
+  T stall_filter;              // h_speed / tau
+  int32_t stall_steps;         // speed-loop steps
 };
 
 namespace detail {
@@ -210,6 +214,10 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.observer.rs.min_current_sq = T(0.01f * (m.rated_flux / m.lm / b.current) * (m.rated_flux / m.lm / b.current));
   const float max_flux = e.max_flux_rel * m.rated_flux / b.flux;
   p.observer.max_flux_sq = T(max_flux * max_flux);
+  p.observer.innovation_filter = T(h / 0.02f);
+  p.observer.divergence_ratio_sq = T(e.divergence_ratio * e.divergence_ratio);
+  p.observer.min_current_sq = T((0.1f * m.rated_flux / m.lm / b.current) * (0.1f * m.rated_flux / m.lm / b.current));
+  p.observer.divergence_steps = static_cast<int32_t>(e.divergence_time / h);
 
   p.torque_per_current_flux = T(m.lm / m.lr);
   p.torque_limit = T(c.control.torque_limit / b.torque);
@@ -223,6 +231,10 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.vdc_max = T(c.protection.vdc_max / b.voltage);
   p.vdc_min = T(c.protection.vdc_min / b.voltage);
   p.overspeed = T(c.protection.overspeed * pp / b.speed);
+  p.stall_speed_error = T(c.protection.stall_speed_error * pp / b.speed);
+  p.stall_min_accel = T(c.protection.stall_min_accel * pp / b.speed * h_speed);
+  p.stall_filter = T(h_speed / 0.05f);
+  p.stall_steps = static_cast<int32_t>(c.protection.stall_time / h_speed);
   return p;
 }
 

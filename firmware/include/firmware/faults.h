@@ -15,7 +15,9 @@ enum FaultCode {
   kFaultAdcRail = 6,           // a current channel at a rail code: sensor or wiring fault
   kFaultEstimatorNonFinite = 7,
   kFaultEstimatorFlux = 8,     // estimated flux out of range
-  kFaultEstimatorSpeed = 9     // estimated speed out of range
+  kFaultEstimatorSpeed = 9,    // estimated speed out of range
+  kFaultEstimatorDiverged = 10,// current error persistently large: the estimator lost the machine
+  kFaultStall = 11             // torque at its limit, speed far from and not approaching the reference
 };
 
 }  // namespace fw

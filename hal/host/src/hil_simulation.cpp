@@ -74,7 +74,8 @@ std::vector<double> HilSimulation::trace_row() const {
           logged_duty_[0],
           logged_duty_[1],
           logged_duty_[2],
-          ch(afo::fw::kDlogEpsN)};
+          ch(afo::fw::kDlogEpsN),
+          ch(afo::fw::kDlogInnovation)};
 }
 
 RunSummary HilSimulation::run(TraceWriter* trace, const std::function<void(const std::vector<double>&)>& on_row) {

@@ -143,11 +143,16 @@ afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& m, const 
   c.estimator.rs_max_accel = 20.0f;
   c.estimator.min_flux_rel = 0.2f;
   c.estimator.max_flux_rel = 3.0f;
+  c.estimator.divergence_ratio = 0.5f;
+  c.estimator.divergence_time = 0.2f;
 
   c.protection.overcurrent = static_cast<float>(1.4 * m.max_current);
   c.protection.vdc_max = static_cast<float>(std::min(0.95 * sen.vdc_full_scale, 1.4 * inv.dc.vdc_nominal));
   c.protection.vdc_min = static_cast<float>(0.5 * inv.dc.vdc_nominal);
   c.protection.overspeed = static_cast<float>(1.2 * m.max_speed);
+  c.protection.stall_speed_error = static_cast<float>(0.05 * m.max_speed);
+  c.protection.stall_min_accel = 20.0f;
+  c.protection.stall_time = 0.5f;
   return c;
 }
 

@@ -16,7 +16,7 @@ const std::vector<std::string>& trace_columns() {
       "i_sd", "i_sq", "v_sd", "v_sq", "psi_r_hat", "rs_true", "rs_hat", "vdc", "fault",
       // beyond the fixed set
       "state", "omega_hat_obs", "torque_ref", "v_alpha", "v_beta", "i_alpha", "i_beta", "psi_r_true",
-      "psi_r_model", "psi_r_ref", "rs_active", "duty_a", "duty_b", "duty_c", "eps_n"};
+      "psi_r_model", "psi_r_ref", "rs_active", "duty_a", "duty_b", "duty_c", "eps_n", "innovation"};
   return c;
 }
 

@@ -30,7 +30,7 @@ struct PwmCommand {
 
 // Data-log record: named float channels in SI units (docs/trace-columns.md), filled by the
 // firmware at the DLOG prescaler.
-enum { kDlogChannels = 20 };
+enum { kDlogChannels = 21 };
 struct DlogRecord {
   float channel[kDlogChannels];
 };

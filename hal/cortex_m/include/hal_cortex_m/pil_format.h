@@ -96,8 +96,10 @@ inline void visit_config(V& v, fw::DriveConfig& c) {
   v(e.gain_design); v(e.pole_factor); v(e.slip_margin); v(e.order); v(e.speed_kp); v(e.speed_ki); v(e.rs_kp);
   v(e.rs_ki); v(e.rs_min_rel); v(e.rs_max_rel); v(e.rs_enable_torque_current); v(e.rs_enable_stator_frequency);
   v(e.rs_initial_rel); v(e.min_flux_rel); v(e.max_flux_rel);
+  v(e.rs_law); v(e.rs_max_accel); v(e.divergence_ratio); v(e.divergence_time);
   fw::ProtectionConfig& p = c.protection;
   v(p.overcurrent); v(p.vdc_max); v(p.vdc_min); v(p.overspeed);
+  v(p.stall_speed_error); v(p.stall_min_accel); v(p.stall_time);
 }
 
 template <class V>

@@ -20,7 +20,12 @@ class HostHal {
   // --- the HAL interface ---
   afo::hal::AdcFrame read_adc();
   uint32_t read_encoder() { return plant_.encoder_count(); }
-  void write_pwm(const afo::hal::PwmCommand& c) { pending_ = c; }
+  // Compare values take effect at the next period start; a disable acts at once (a trip forces
+  // the outputs off through the trip zone, it does not wait for the shadow-register load).
+  void write_pwm(const afo::hal::PwmCommand& c) {
+    pending_ = c;
+    if (!c.enable) active_.enable = false;
+  }
   void dlog(const afo::hal::DlogRecord& r) { last_record_ = r; }
   uint16_t pwm_period_counts() const { return period_counts_; }
 
