@@ -3,7 +3,10 @@
 // bias of the speed estimate at 2 rad/s mechanical and 50 % load against the true speed (the
 // continuous-time observer is unbiased at exact parameters), for forward Euler (order 1) and for
 // the product's order, in the host closed loop with the speed imposed, the currents controlled
-// (build level 2), the averaged inverter and ideal sensors; and the same at the top speed.
+// (build level 2), the averaged inverter and ideal sensors; and the same at the top speed. The
+// plant runs at rtol 1e-8 and the current ADC at 16 bits here: at the closed-loop default (1e-4)
+// and with 12-bit quantisation (2.4 mA) the plant's integration error and the quantisation bias
+// are of the size being measured.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,13 +17,16 @@
 namespace {
 
 // Mean of (omega_hat_obs - omega_m) over the last `window` seconds [rad/s mech].
-double bias(int order, double speed, double iq, double id, double duration = 2.5, double window = 1.0) {
+double bias(int order, double speed, double iq, double id, double duration = 4.0, double window = 1.5) {
   const std::string body = std::string(R"(
 [inverter]
 model = "averaged"
 vdc = 537.0
 [sensors]
 ideal = true
+adc_bits = 16
+[integrator]
+rtol = 1e-8
 [mechanics]
 imposed_speed = true
 initial_speed = )") + std::to_string(speed) + R"(
@@ -66,6 +72,9 @@ model = "averaged"
 vdc = 537.0
 [sensors]
 ideal = true
+adc_bits = 16
+[integrator]
+rtol = 1e-8
 [mechanics]
 brake_release = 0.4
 [speed_reference]

@@ -49,12 +49,12 @@ int main(int argc, char** argv) {
   };
   afo::host::Scenario s = base;
   s.plant.inverter.model = afo::plant::InverterModel::averaged;
-  row("averaged inverter, CVODE Adams rtol 1e-5 (default)", s, base.duration);
-  afo::host::Scenario s6 = s;
-  s6.plant.integrator.rtol = 1e-6;
-  s6.plant.integrator.atol_current = s6.plant.integrator.atol_flux = 1e-7;
-  s6.plant.integrator.atol_speed = 1e-6;
-  row("averaged inverter, CVODE Adams rtol 1e-6", s6, base.duration);
+  row("averaged inverter, CVODE Adams rtol 1e-4 (default)", s, base.duration);
+  afo::host::Scenario s5 = s;
+  s5.plant.integrator.rtol = 1e-5;
+  s5.plant.integrator.atol_current = s5.plant.integrator.atol_flux = 1e-6;
+  s5.plant.integrator.atol_speed = 1e-5;
+  row("averaged inverter, CVODE Adams rtol 1e-5", s5, base.duration);
   afo::host::Scenario sw = base;
   sw.plant.inverter.model = afo::plant::InverterModel::switching;
   row("switching inverter, no dead time, CVODE", sw, 1.0);

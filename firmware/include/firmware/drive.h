@@ -48,7 +48,7 @@ struct DriveState {
   FaultCode fault;
   int32_t counter;               // steps in the present state
   int32_t offset_sum[3];
-  int16_t offset[3];             // calibrated zero-current codes
+  int32_t offset[3];             // calibrated zero-current codes (16-bit converters: up to 65535)
   bool calibrated;
   int16_t speed_divider;
   // control
@@ -305,7 +305,7 @@ inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::Adc
       for (int k = 0; k < 3; ++k) s.offset_sum[k] += static_cast<int32_t>(adc.current[k]);
       if (s.counter >= p.calibration_samples) {
         for (int k = 0; k < 3; ++k)
-          s.offset[k] = static_cast<int16_t>((s.offset_sum[k] + p.calibration_samples / 2) / p.calibration_samples);
+          s.offset[k] = static_cast<int32_t>((s.offset_sum[k] + p.calibration_samples / 2) / p.calibration_samples);
         s.calibrated = true;
         s.id = cmd.run ? kStateMagnetising : kStateIdle;
         s.counter = 0;

@@ -26,7 +26,7 @@ struct DriveParams {
   // measurement scaling
   T current_per_count;         // [pu per count]
   T vdc_per_count;             // [pu per count]
-  int16_t adc_mid;             // bipolar zero code
+  int32_t adc_mid;             // bipolar zero code (32768 for a 16-bit converter)
   uint16_t adc_max;
   uint16_t pwm_period_counts;
   int16_t calibration_samples;
@@ -90,7 +90,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.current_per_count = T(1.0f / half_range);
   p.adc_max = static_cast<uint16_t>((1L << c.board.adc_bits) - 1);
   p.vdc_per_count = T(c.board.vdc_full_scale / static_cast<float>(p.adc_max) / b.voltage);
-  p.adc_mid = static_cast<int16_t>(half_range);
+  p.adc_mid = static_cast<int32_t>(half_range);
   p.pwm_period_counts = c.board.pwm_period_counts;
   p.calibration_samples = c.board.calibration_samples;
   p.magnetise_steps = static_cast<int32_t>(c.control.magnetise_time / h);

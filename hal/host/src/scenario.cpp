@@ -236,12 +236,15 @@ Scenario load_scenario(const std::string& path) {
   }
   for (const TableView& l : root.array_of_tables("load")) s.plant.mechanics.load.push_back(read_load(l));
 
-  // Closed-loop default: CVODE Adams at rtol 1e-5 (plant_sim/README.md: 4e-6 A and 2e-4 rad/s from
-  // a rtol 1e-11 reference over 2 s, at about 1.6x the speed of rtol 1e-6).
-  s.plant.integrator.rtol = 1e-5;
-  s.plant.integrator.atol_current = 1e-6;
-  s.plant.integrator.atol_flux = 1e-6;
-  s.plant.integrator.atol_speed = 1e-5;
+  // Closed-loop default: CVODE Adams, fixed-point iteration (no Jacobian), rtol 1e-4. Against a
+  // rtol 1e-11 reference over 2 s at 100 rad/s (afo_bench_plant) it is within 5e-5 A and 2e-3
+  // rad/s: a fiftieth of one ADC count and a hundredth of the tightest statistic the scenarios
+  // are judged by, at about 1.4x the speed of rtol 1e-5 (3.3 instead of 4.2 steps per period).
+  // Tighter runs: [integrator] rtol.
+  s.plant.integrator.rtol = 1e-4;
+  s.plant.integrator.atol_current = 1e-5;
+  s.plant.integrator.atol_flux = 1e-5;
+  s.plant.integrator.atol_speed = 1e-4;
   if (auto t = root.optional_table("integrator")) {
     std::string method = t->string_or("method", "cvode");
     if (method == "rk4") s.plant.integrator.method = afo::plant::Integrator::rk4;
