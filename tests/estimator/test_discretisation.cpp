@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "hil_util.h"
+#include "../hil/hil_test_util.h"
 
 namespace {
 
