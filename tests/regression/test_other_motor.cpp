@@ -13,14 +13,7 @@ using namespace afo::host;
 
 namespace {
 SegmentStats run(const std::string& name, double& fault_time) {
-  const Scenario sc = load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/" + name + ".toml");
-  Trace t;
-  t.names = trace_columns();
-  for (const auto& n : t.names) t.cols[n];
-  HilSimulation sim(sc);
-  sim.run(nullptr, [&](const std::vector<double>& row) {
-    for (size_t k = 0; k < t.names.size(); ++k) t.cols[t.names[k]].push_back(row[k]);
-  });
+  const Trace t = run_scenario_trace(load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/" + name + ".toml"));
   fault_time = first_fault_time(t);
   const SegmentStats s = segment_stats(smooth_trace(t, 0.01), 1.0);
   std::printf("%s: %d segments, worst mean |omega_hat - omega_m| %.4f, worst |mean omega_m - ref| %.4f, fault at %g\n",

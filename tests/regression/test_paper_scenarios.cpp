@@ -26,16 +26,6 @@ namespace {
 
 std::string path(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + "/" + rel; }
 
-Trace run_to_trace(const Scenario& sc) {
-  Trace t;
-  t.names = trace_columns();
-  for (const auto& n : t.names) t.cols[n];
-  HilSimulation sim(sc);
-  sim.run(nullptr, [&](const std::vector<double>& row) {
-    for (size_t k = 0; k < t.names.size(); ++k) t.cols[t.names[k]].push_back(row[k]);
-  });
-  return t;
-}
 
 struct Check {
   std::string what;
@@ -82,7 +72,7 @@ class PaperScenario : public testing::TestWithParam<Case> {};
 TEST_P(PaperScenario, MustShowAndMatchesCommittedTrace) {
   const Case& c = GetParam();
   const Scenario sc = load_scenario(path("scenarios/" + c.name() + ".toml"));
-  const Trace run = run_to_trace(sc);
+  const Trace run = run_scenario_trace(sc);
 
   // 2. regression against the committed trace (all scenarios, including known shortfalls).
   const Trace ref = read_trace(path("tests/traces/" + c.name() + ".csv"));
@@ -131,7 +121,7 @@ TEST_P(RegressionTeeth, MutatedEstimatorLeavesTheBands) {
   Scenario sc = load_scenario(path("scenarios/paper_fig12_reversal_3_ideal.toml"));
   GetParam().apply(sc.drive);
   const CompareResult cmp =
-      compare_traces(read_trace(path("tests/traces/paper_fig12_reversal_3_ideal.csv")), run_to_trace(sc),
+      compare_traces(read_trace(path("tests/traces/paper_fig12_reversal_3_ideal.csv")), run_scenario_trace(sc),
                      default_compare_options());
   std::printf("%s: %s\n", GetParam().name, cmp.message().c_str());
   EXPECT_FALSE(cmp.ok) << GetParam().name << " was not detected";

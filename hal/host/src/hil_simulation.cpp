@@ -127,4 +127,17 @@ RunSummary HilSimulation::run(TraceWriter* trace, const std::function<void(const
   return s;
 }
 
+Trace run_scenario_trace(const Scenario& scenario, RunSummary* summary) {
+  Trace t;
+  t.names = trace_columns();
+  std::vector<std::vector<double>*> cols;
+  for (const auto& n : t.names) cols.push_back(&t.cols[n]);
+  HilSimulation sim(scenario);
+  const RunSummary s = sim.run(nullptr, [&](const std::vector<double>& row) {
+    for (size_t k = 0; k < cols.size(); ++k) cols[k]->push_back(row[k]);
+  });
+  if (summary) *summary = s;
+  return t;
+}
+
 }  // namespace afo::host

@@ -57,4 +57,7 @@ class HilSimulation {
   std::array<double, 3> logged_duty_{};
 };
 
+// Runs a scenario and returns its trace in memory (trace_columns(), every log_decimation periods).
+Trace run_scenario_trace(const Scenario& scenario, RunSummary* summary = nullptr);
+
 }  // namespace afo::host
