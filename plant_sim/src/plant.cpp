@@ -95,6 +95,13 @@ struct Plant::Impl {
   Sw last_cmd[3] = {Sw::lower, Sw::lower, Sw::lower};
   bool last_gates = true;
   bool need_resolve = true;
+  // injected faults
+  bool open[3] = {false, false, false};
+  double fault_offset[3] = {0, 0, 0};
+  double fault_gain[3] = {0, 0, 0};
+  bool stuck[3] = {false, false, false};
+  int stuck_code[3] = {-1, -1, -1};
+  double v_source = 0.0;
   // state
   double t = 0.0;
   // The state buffer always has kN entries (the RK4 path integrates all of them). CVODE integrates
@@ -164,6 +171,7 @@ struct Plant::Impl {
     for (int k = 0; k < kN; ++k) y[k] = 0.0;
     y[kOm] = cfg.mechanics.initial_speed;
     y[kVdc] = cfg.inverter.dc.vdc_nominal;
+    v_source = cfg.inverter.dc.vdc_nominal;
     if (cfg.integrator.method == Integrator::cvode) init_cvode();
     update_truth(0.0, 0.0, 0.0, 0.0, 1.0);
   }
@@ -240,7 +248,11 @@ struct Plant::Impl {
     double ik[3];
     for (int k = 0; k < 3; ++k) ik[k] = kU[k][0] * x[kIA] + kU[k][1] * x[kIB];
     for (int k = 0; k < 3; ++k) {
-      if (sw[k] == Sw::avg) {
+      if (open[k]) {  // disconnected: floats like a blocked leg, whatever its switches do
+        o.e[k] = 0.0;
+        ++o.nblocked;
+        o.blocked = k;
+      } else if (sw[k] == Sw::avg) {
         o.e[k] = duty[k] * vdc;
         o.i_inv += duty[k] * ik[k];
       } else if (c[k] == 0) {
@@ -294,7 +306,7 @@ struct Plant::Impl {
       dx[kVdc] = 0.0;
     } else {
       // rectifier: the source current only flows into the link (a kink, not a jump: no root)
-      isrc = (dc.vdc_nominal - x[kVdc]) / dc.source_resistance;
+      isrc = (v_source - x[kVdc]) / dc.source_resistance;
       if (dc.rectifier && isrc < 0.0) isrc = 0.0;
       if (brake_on) ibrk = x[kVdc] / dc.brake_resistance;
       dx[kVdc] = (isrc - o.i_inv - ibrk) / dc.capacitance;
@@ -335,7 +347,7 @@ struct Plant::Impl {
     electrical(tt, x, cond, o);
     const double vdc = x[kVdc];
     for (int k = 0; k < 3; ++k) {
-      if (sw[k] == Sw::avg) continue;
+      if (sw[k] == Sw::avg || open[k]) continue;
       double lo, hi;
       band(k, vdc, lo, hi);
       if (cond[k] != 0 && o.nblocked == 0) {
@@ -347,13 +359,14 @@ struct Plant::Impl {
     }
     if (o.nblocked == 1) {  // the two conducting legs carry +-the same current
       for (int k = 0; k < 3; ++k)
-        if (k != o.blocked && sw[k] != Sw::avg) g[k] = cond[k] * (kU[k][0] * x[kIA] + kU[k][1] * x[kIB]);
+        if (k != o.blocked && sw[k] != Sw::avg && !open[k]) g[k] = cond[k] * (kU[k][0] * x[kIA] + kU[k][1] * x[kIB]);
     }
     if (o.nblocked == 3) {
       int r = 9;
       for (int j = 0; j < 3; ++j)
         for (int k = 0; k < 3; ++k) {
           if (j == k) continue;
+          if (open[j] || open[k]) { ++r; continue; }  // a disconnected terminal conducts nothing
           double loj, hij, lok, hik;
           band(j, vdc, loj, hij);
           band(k, vdc, lok, hik);
@@ -373,9 +386,11 @@ struct Plant::Impl {
   // with zero current must have its current moving in its direction).
   void resolve_conduction(double tt) {
     const double eps_i = 1e-9;
+    if (sine) return;
+    project_open_phases();
     bool any = false;
     for (int k = 0; k < 3; ++k) any = any || (sw[k] != Sw::avg);
-    if (!any || sine) return;
+    if (!any) return;
     double ik[3];
     for (int k = 0; k < 3; ++k) ik[k] = kU[k][0] * y[kIA] + kU[k][1] * y[kIB];
     int best[3] = {cond[0], cond[1], cond[2]};
@@ -387,6 +402,7 @@ struct Plant::Impl {
       bool ok = true;
       int nb = 0;
       for (int k = 0; k < 3; ++k) {
+        if (open[k]) { if (c[k] != 0) ok = false; else ++nb; continue; }
         if (sw[k] == Sw::avg) { c[k] = 1; continue; }
         double lo, hi;
         band(k, vdc, lo, hi);
@@ -400,7 +416,7 @@ struct Plant::Impl {
       electrical(tt, y, c, o);
       double viol = 0.0;
       for (int k = 0; k < 3; ++k) {
-        if (sw[k] == Sw::avg) continue;
+        if (sw[k] == Sw::avg || open[k]) continue;
         double lo, hi;
         band(k, vdc, lo, hi);
         if (c[k] != 0 && std::fabs(ik[k]) <= eps_i && hi > lo && o.nblocked < 3) {
@@ -412,7 +428,7 @@ struct Plant::Impl {
       if (o.nblocked == 3) {
         for (int j = 0; j < 3; ++j)
           for (int k = 0; k < 3; ++k) {
-            if (j == k) continue;
+            if (j == k || open[j] || open[k]) continue;
             double loj, hij, lok, hik;
             band(j, vdc, loj, hij);
             band(k, vdc, lok, hik);
@@ -437,6 +453,24 @@ struct Plant::Impl {
       y[kIA] -= i_k * kU[kb][0];
       y[kIB] -= i_k * kU[kb][1];
     }
+  }
+
+  // Disconnected phases carry no current: project the state onto i_k = 0 (two open: all zero).
+  void project_open_phases() {
+    int n_open = 0;
+    for (int k = 0; k < 3; ++k)
+      if (open[k]) ++n_open;
+    if (n_open == 0) return;
+    if (n_open >= 2) {
+      y[kIA] = y[kIB] = 0.0;
+      return;
+    }
+    for (int k = 0; k < 3; ++k)
+      if (open[k]) {
+        const double i_k = kU[k][0] * y[kIA] + kU[k][1] * y[kIB];
+        y[kIA] -= i_k * kU[k][0];
+        y[kIB] -= i_k * kU[k][1];
+      }
   }
 
   // ------------------------------------------------------------------------------ CVODE glue --
@@ -838,7 +872,13 @@ struct Plant::Impl {
         code = half + x / s.current_full_scale * half * (1.0 + s.current[k].gain_error) + s.current[k].offset_counts;
         if (s.current_noise_counts > 0.0) code += s.current_noise_counts * gauss(rng);
       }
+      if (fault_gain[k] != 0.0 || fault_offset[k] != 0.0)
+        code += x / s.current_full_scale * half * fault_gain[k] + fault_offset[k];
       a.current[k] = quantise(code, s.adc_bits);
+      if (stuck[k]) {
+        if (stuck_code[k] < 0) stuck_code[k] = a.current[k];
+        a.current[k] = static_cast<uint16_t>(stuck_code[k]);
+      }
     }
     const double full = std::ldexp(1.0, s.adc_bits) - 1.0;
     double code;
@@ -882,6 +922,34 @@ void Plant::set_state(double i_alpha, double i_beta, double psi_alpha, double ps
   s.need_resolve = true;
   s.update_truth(0.0, 0.0, 0.0, 0.0, 0.0);
 }
+
+void Plant::set_phase_open(int phase, bool open) {
+  if (phase < 0 || phase > 2) throw std::invalid_argument("plant: phase must be 0, 1 or 2");
+  impl_->open[phase] = open;
+  impl_->need_resolve = true;
+  impl_->project_open_phases();
+  impl_->i_start[0] = impl_->y[kIA];
+  impl_->i_start[1] = impl_->y[kIB];
+  impl_->update_truth(0.0, 0.0, 0.0, 0.0, 0.0);
+}
+
+void Plant::set_current_fault_offset(int phase, double counts) {
+  if (phase < 0 || phase > 2) throw std::invalid_argument("plant: phase must be 0, 1 or 2");
+  impl_->fault_offset[phase] = counts;
+}
+
+void Plant::set_current_fault_gain(int phase, double gain_error) {
+  if (phase < 0 || phase > 2) throw std::invalid_argument("plant: phase must be 0, 1 or 2");
+  impl_->fault_gain[phase] = gain_error;
+}
+
+void Plant::set_adc_stuck(int phase, int code) {
+  if (phase < 0 || phase > 2) throw std::invalid_argument("plant: phase must be 0, 1 or 2");
+  impl_->stuck[phase] = true;
+  impl_->stuck_code[phase] = code < 0 ? -1 : std::min(code, static_cast<int>(std::ldexp(1.0, impl_->cfg.sensors.adc_bits)) - 1);
+}
+
+void Plant::set_dc_source_voltage(double volts) { impl_->v_source = volts; }
 
 void Plant::set_imposed_speed(double omega_m) {
   impl_->imposed = true;

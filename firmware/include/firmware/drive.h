@@ -42,6 +42,18 @@ struct DriveCommand {
   DriveCommand() : speed_ref(0.0f), id_ref(0.0f), iq_ref(0.0f), run(false), rs_adaptation(false), clear_fault(false) {}
 };
 
+// One sample of the trip snapshot (per unit, as the ISR saw it).
+template <typename T>
+struct SnapshotSample {
+  T i_phase[3];                  // measured phase currents [pu]
+  T vdc;                         // [pu]
+  T omega_r;                     // speed used by the control [pu electrical], of the previous ISR
+  num::Complex<T> v_pending;     // voltage applied over this period [pu, alpha-beta]
+  int16_t state;                 // DriveStateId at the start of the ISR
+};
+
+enum { kSnapshotLength = 32 };   // samples kept; frozen by the trip (3.2 ms at 10 kHz)
+
 template <typename T>
 struct DriveState {
   DriveStateId id;
@@ -80,15 +92,39 @@ struct DriveState {
   T stall_last_speed;
   T stall_accel;  // filtered speed change per speed-loop step [pu]
   int32_t stall_count;
+  // measured phase currents of this sample [pu]
+  T i_phase[3];
+  // open-phase and current-sensor plausibility (docs/reliability.md)
+  int32_t open_phase_count[3];   // informative samples with the phase current near zero
+  int32_t current_sum_count;     // leaky count of samples with |i_a + i_b + i_c| too large
+  int32_t code_unchanged[3];     // consecutive samples with the same raw code
+  int32_t last_code[3];
+  int16_t fault_channel;         // phase of an open-phase or stuck-channel trip, else -1
+  // The last kSnapshotLength samples; written every ISR until the trip, so after a trip it holds
+  // the samples up to and including the one that tripped. Oldest at snapshot_head.
+  SnapshotSample<T> snapshot[kSnapshotLength];
+  int32_t snapshot_head;         // next write position
+  int32_t snapshot_count;        // valid samples (<= kSnapshotLength)
   DriveState()
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
         theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
         torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag(T(0.0f)), speed_ref(T(0.0f)), clipped(false),
-        stall_last_speed(T(0.0f)), stall_accel(T(0.0f)), stall_count(0) {
+        stall_last_speed(T(0.0f)), stall_accel(T(0.0f)), stall_count(0), current_sum_count(0), fault_channel(-1),
+        snapshot_head(0), snapshot_count(0) {
     for (int k = 0; k < 3; ++k) {
       offset_sum[k] = 0;
       offset[k] = 0;
       duty[k] = T(0.5f);
+      i_phase[k] = T(0.0f);
+      open_phase_count[k] = 0;
+      code_unchanged[k] = 0;
+      last_code[k] = -1;
+    }
+    for (int n = 0; n < kSnapshotLength; ++n) {
+      for (int k = 0; k < 3; ++k) snapshot[n].i_phase[k] = T(0.0f);
+      snapshot[n].vdc = T(0.0f);
+      snapshot[n].omega_r = T(0.0f);
+      snapshot[n].state = 0;
     }
   }
 };
@@ -124,6 +160,38 @@ inline void trip(DriveState<T>& s, FaultCode code) {
   s.id = kStateFault;
   s.fault = code;
   s.counter = 0;
+}
+
+// A trip that names the phase or channel it found (kept only for the first, latched trip).
+template <typename T>
+inline void trip_channel(DriveState<T>& s, FaultCode code, int16_t channel) {
+  if (s.id == kStateFault) return;
+  s.fault_channel = channel;
+  trip(s, code);
+}
+
+// Current-sensor plausibility: the phase currents of a three-wire machine sum to zero. A channel
+// offset, gain error or frozen code leaves a residual; a leaky count rides over the zero
+// crossings of a periodic residual (gain error). If exactly one channel's code has not changed
+// during the whole count, that channel is stuck.
+template <typename T>
+inline void current_sensor_check(const DriveParams<T>& p, DriveState<T>& s) {
+  const T sum = s.i_phase[0] + s.i_phase[1] + s.i_phase[2];
+  T largest = T(0.0f);
+  for (int k = 0; k < 3; ++k) largest = num::max_of(largest, num::abs(s.i_phase[k]));
+  const T limit = p.current_sum_max + p.current_sum_rel * largest;
+  if (num::abs(sum) > limit) ++s.current_sum_count;
+  else if (s.current_sum_count > 0) --s.current_sum_count;
+  if (s.current_sum_count < p.current_sum_steps) return;
+  int16_t frozen = -1;
+  int16_t n_frozen = 0;
+  for (int16_t k = 0; k < 3; ++k)
+    if (s.code_unchanged[k] >= s.current_sum_count) {
+      ++n_frozen;
+      frozen = k;
+    }
+  if (n_frozen == 1) trip_channel(s, kFaultAdcStuck, frozen);
+  else trip(s, kFaultCurrentSensor);
 }
 
 template <typename T>
@@ -222,6 +290,26 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
   }
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
+  // Open phase: the reference projected on each phase against the measured phase current. Only
+  // samples where the phase reference is large count (a phase current crosses zero twice per
+  // electrical period, and a standing current vector may leave one phase at zero forever).
+  if (p.open_phase_steps > 0) {
+    T ref[3];
+    ctl::inverse_clarke(ctl::inverse_park(s.i_ref, unit), ref[0], ref[1], ref[2]);
+    for (int16_t k = 0; k < 3; ++k) {
+      const T r = num::abs(ref[k]);
+      const T m = num::abs(s.i_phase[k]);
+      if (r > p.open_phase_current) {
+        if (m < T(0.2f) * r) ++s.open_phase_count[k];
+        else if (m > T(0.5f) * r) s.open_phase_count[k] = 0;
+      }
+      if (s.open_phase_count[k] >= p.open_phase_steps) {
+        trip_channel(s, kFaultOpenPhase, k);
+        return false;
+      }
+    }
+  }
+
   // Indirect field orientation: slip from the torque current and the model flux.
   s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);
   s.omega_e = s.omega_r + s.omega_s;
@@ -279,14 +367,39 @@ inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::Adc
   }
   s.vdc = T(static_cast<float>(adc.vdc)) * p.vdc_per_count;
   s.i_ab = ctl::clarke(i_phase[0], i_phase[1], i_phase[2]);
+  for (int k = 0; k < 3; ++k) {
+    s.i_phase[k] = i_phase[k];
+    const int32_t code = static_cast<int32_t>(adc.current[k]);
+    if (code == s.last_code[k]) {
+      if (s.code_unchanged[k] < 1000000000) ++s.code_unchanged[k];
+    } else {
+      s.code_unchanged[k] = 0;
+    }
+    s.last_code[k] = code;
+  }
+  if (s.id != kStateFault) {
+    SnapshotSample<T>& snap = s.snapshot[s.snapshot_head];
+    for (int k = 0; k < 3; ++k) snap.i_phase[k] = i_phase[k];
+    snap.vdc = s.vdc;
+    snap.omega_r = s.omega_r;
+    snap.v_pending = s.v_pending;
+    snap.state = static_cast<int16_t>(s.id);
+    s.snapshot_head = s.snapshot_head + 1 >= kSnapshotLength ? 0 : s.snapshot_head + 1;
+    if (s.snapshot_count < kSnapshotLength) ++s.snapshot_count;
+  }
 
   // Protection, every period, before anything is commanded.
   const bool gates_on = s.id == kStateMagnetising || s.id == kStateRunning;
+  if (!gates_on) {
+    for (int k = 0; k < 3; ++k) s.open_phase_count[k] = 0;
+    s.current_sum_count = 0;
+  }
   if (adc.fault_inputs & 1u) detail::trip(s, kFaultHardwareTrip);
   if (s.calibrated) {
     for (int k = 0; k < 3; ++k)
       if (num::abs(i_phase[k]) > p.overcurrent) detail::trip(s, kFaultOvercurrent);
     if (gates_on && at_rail) detail::trip(s, kFaultAdcRail);
+    if (gates_on && p.current_sum_steps > 0) detail::current_sensor_check(p, s);
   }
   if (s.vdc > p.vdc_max) detail::trip(s, kFaultOvervoltage);
   if (gates_on && s.vdc < p.vdc_min) detail::trip(s, kFaultUndervoltage);
@@ -337,6 +450,7 @@ inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::Adc
       if (cmd.clear_fault && !cmd.run) {
         s.id = kStateIdle;
         s.fault = kFaultNone;
+        s.fault_channel = -1;
         s.counter = 0;
       }
       break;

@@ -87,6 +87,15 @@ struct ProtectionConfig {
   float stall_speed_error;   // [rad/s mech] stall: speed error above this ...
   float stall_min_accel;     // [rad/s^2 mech] ... not approaching the reference faster than this ...
   float stall_time;          // [s] ... with the torque at its limit, for this long
+  // Open phase: |i_ref,k| (the reference projected on phase k) above open_phase_current while the
+  // measured |i_k| < 0.2 |i_ref,k|, for open_phase_time of such samples (docs/reliability.md).
+  float open_phase_current;  // [A peak]
+  float open_phase_time;     // [s], 0 = off
+  // Current sensors: the three measured phase currents of a three-wire machine sum to zero.
+  // |i_a + i_b + i_c| above current_sum_max + 5 % of the largest phase current, for
+  // current_sum_time (leaky count), trips; a channel frozen meanwhile makes it kFaultAdcStuck.
+  float current_sum_max;     // [A peak]
+  float current_sum_time;    // [s], 0 = off
 };
 
 struct DriveConfig {

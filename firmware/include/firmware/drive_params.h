@@ -57,6 +57,11 @@ struct DriveParams {
   T stall_min_accel;           // [pu per speed-loop step]
   T stall_filter;              // h_speed / tau
   int32_t stall_steps;         // speed-loop steps
+  T open_phase_current;        // [pu]
+  int32_t open_phase_steps;    // informative samples, 0 = off
+  T current_sum_max;           // [pu]
+  T current_sum_rel;           // fraction of the largest phase current added to the threshold
+  int32_t current_sum_steps;   // ISR periods, 0 = off
 };
 
 namespace detail {
@@ -235,6 +240,13 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.stall_min_accel = T(c.protection.stall_min_accel * pp / b.speed * h_speed);
   p.stall_filter = T(h_speed / 0.05f);
   p.stall_steps = static_cast<int32_t>(c.protection.stall_time / h_speed);
+  p.open_phase_current = T(c.protection.open_phase_current / b.current);
+  p.open_phase_steps = static_cast<int32_t>(c.protection.open_phase_time / h + 0.5f);
+  // At least 4 counts: three channels' quantisation alone can leave 1.5 counts in the sum.
+  const float sum_max = c.protection.current_sum_max / b.current;
+  p.current_sum_max = T(sum_max > 4.0f / half_range ? sum_max : 4.0f / half_range);
+  p.current_sum_rel = T(0.05f);
+  p.current_sum_steps = static_cast<int32_t>(c.protection.current_sum_time / h + 0.5f);
   return p;
 }
 

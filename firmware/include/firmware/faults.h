@@ -17,7 +17,10 @@ enum FaultCode {
   kFaultEstimatorFlux = 8,     // estimated flux out of range
   kFaultEstimatorSpeed = 9,    // estimated speed out of range
   kFaultEstimatorDiverged = 10,// current error persistently large: the estimator lost the machine
-  kFaultStall = 11             // torque at its limit, speed far from and not approaching the reference
+  kFaultStall = 11,            // torque at its limit, speed far from and not approaching the reference
+  kFaultOpenPhase = 12,        // a phase current near zero while its reference is not small
+  kFaultAdcStuck = 13,         // current sum implausible and one channel's code frozen meanwhile
+  kFaultCurrentSensor = 14     // |i_a + i_b + i_c| persistently large: offset or gain fault of a channel
 };
 
 }  // namespace fw

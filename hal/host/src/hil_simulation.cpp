@@ -29,6 +29,23 @@ afo::fw::DriveCommand HilSimulation::command_at(double t) const {
 }
 
 void HilSimulation::step() {
+  // Faults due by now act on this ISR's ADC sample and on the coming period.
+  const double now = plant_->time();
+  while (next_fault_ < scenario_.faults.size() && scenario_.faults[next_fault_].time <= now + 0.5 * plant_->period()) {
+    const FaultEvent& f = scenario_.faults[next_fault_++];
+    using K = FaultEvent::Kind;
+    switch (f.kind) {
+      case K::open_phase: plant_->set_phase_open(f.channel, true); break;
+      case K::current_offset_step: plant_->set_current_fault_offset(f.channel, f.value); break;
+      case K::current_gain_step: plant_->set_current_fault_gain(f.channel, f.value); break;
+      case K::adc_stuck: plant_->set_adc_stuck(f.channel, f.code); break;
+      case K::dc_sag:
+      case K::dc_surge: plant_->set_dc_source_voltage(f.value); break;
+      case K::load_step:
+      case K::rs_drift: break;  // in the plant configuration
+    }
+    if (first_injection_ < 0.0) first_injection_ = now;
+  }
   const afo::hal::DlogRecord before = hal_->last_record();
   prev_v_alpha_ = before.channel[afo::fw::kDlogValpha];
   prev_v_beta_ = before.channel[afo::fw::kDlogVbeta];
@@ -97,6 +114,14 @@ RunSummary HilSimulation::run(TraceWriter* trace, const std::function<void(const
     }
     const double ipk = std::max({std::fabs(x.i_phase[0]), std::fabs(x.i_phase[1]), std::fabs(x.i_phase[2])});
     s.peak_phase_current = std::max(s.peak_phase_current, ipk);
+    if (s.fault != 0 && t > s.fault_time + 0.5 * period) {
+      s.peak_current_after_trip = std::max(s.peak_current_after_trip, ipk);
+      s.pwm_on_after_trip = s.pwm_on_after_trip || hal_->active_command().enable;
+    }
+    if (!std::isfinite(ipk) || !std::isfinite(x.omega_m) || !std::isfinite(x.psi_alpha) || !std::isfinite(x.psi_beta) ||
+        !std::isfinite(x.vdc))
+      s.non_finite = true;
+    for (float c : hal_->last_record().channel) s.non_finite = s.non_finite || !std::isfinite(c);
     if (st.id == afo::fw::kStateRunning) {
       const double est = static_cast<double>(afo::num::to_float(st.observer.speed.estimate)) *
                          drive_->params().base.mech_speed;
@@ -116,6 +141,7 @@ RunSummary HilSimulation::run(TraceWriter* trace, const std::function<void(const
     }
     hal_->advance_plant();
   }
+  s.injection_time = first_injection_;
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   s.simulated = plant_->time();
   s.periods = n;

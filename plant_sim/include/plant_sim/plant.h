@@ -88,6 +88,22 @@ class Plant {
   // Imposed speed (validation, estimator tests): speed held at omega_m [rad/s mech].
   void set_imposed_speed(double omega_m);
 
+  // Fault injection (the host runner's [[fault]] tables, docs/reliability.md). Each acts from the
+  // next advance() / sample_adc() on.
+  // Phase 0..2 disconnected between its inverter leg and the machine: its current is forced to
+  // zero at once (the energy of its inductance is dropped, as in an arc that quenches within the
+  // period) and stays zero; the machine terminal floats at the back-EMF.
+  void set_phase_open(int phase, bool open);
+  // Current channel 0..2: an offset [counts] and a relative gain error added to the configured
+  // ones; they act with ideal sensors too.
+  void set_current_fault_offset(int phase, double counts);
+  void set_current_fault_gain(int phase, double gain_error);
+  // Current channel 0..2 stuck at `code`; code < 0 freezes it at the code of its next sample.
+  void set_adc_stuck(int phase, int code);
+  // Voltage of the source behind the finite DC link's resistance [V] (default: vdc_nominal); the
+  // capacitor follows through the source resistance. No effect on a stiff link.
+  void set_dc_source_voltage(double volts);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

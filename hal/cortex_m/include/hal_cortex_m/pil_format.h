@@ -100,6 +100,7 @@ inline void visit_config(V& v, fw::DriveConfig& c) {
   fw::ProtectionConfig& p = c.protection;
   v(p.overcurrent); v(p.vdc_max); v(p.vdc_min); v(p.overspeed);
   v(p.stall_speed_error); v(p.stall_min_accel); v(p.stall_time);
+  v(p.open_phase_current); v(p.open_phase_time); v(p.current_sum_max); v(p.current_sum_time);
 }
 
 template <class V>

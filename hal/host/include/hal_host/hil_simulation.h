@@ -21,7 +21,11 @@ struct RunSummary {
   double final_tracking_rms = 0.0;  // rms(omega_m - omega_ref) over the last 0.5 s [rad/s]
   double final_tracking_max = 0.0;
   double max_estimate_error = 0.0;  // max |omega_hat_obs - omega_m| while running [rad/s]
+  double injection_time = -1.0;     // first [[fault]] applied [s], -1 = none
   double peak_phase_current = 0.0;  // [A]
+  double peak_current_after_trip = 0.0;  // [A] from one period after the trip on
+  bool pwm_on_after_trip = false;   // gates enabled in any period after the trip
+  bool non_finite = false;          // a non-finite plant truth or DLOG channel
   double rms_phase_current = 0.0;   // over the last 0.5 s [A]
   double wall_seconds = 0.0;
   uint64_t periods = 0;
@@ -55,6 +59,12 @@ class HilSimulation {
   afo::fw::DriveCommand last_command_;
   float prev_v_alpha_ = 0.0f, prev_v_beta_ = 0.0f;
   std::array<double, 3> logged_duty_{};
+  size_t next_fault_ = 0;
+  double first_injection_ = -1.0;
+
+ public:
+  // Time [s] at which the first [[fault]] was applied, -1 if none yet.
+  double injection_time() const { return first_injection_; }
 };
 
 // Runs a scenario and returns its trace in memory (trace_columns(), every log_decimation periods).

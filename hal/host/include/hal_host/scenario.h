@@ -19,6 +19,20 @@ struct Profile {
   double at(double t) const;
 };
 
+// A fault injected at a given time ([[fault]] tables, docs/file-formats.md, docs/reliability.md).
+// load_step and rs_drift are carried by the plant configuration (a load step term, the Rs drift
+// ramp); the others are applied by the runner at the first control period at or after `time`.
+struct FaultEvent {
+  enum class Kind { open_phase, current_offset_step, current_gain_step, adc_stuck, dc_sag, dc_surge, load_step, rs_drift };
+  Kind kind = Kind::open_phase;
+  double time = 0.0;   // [s]
+  int channel = 0;     // phase 0..2 (a, b, c): open_phase, current_*_step, adc_stuck
+  double value = 0.0;  // counts (offset), relative (gain), V (dc source), N m (load), relative (rs)
+  int code = -1;       // adc_stuck: the stuck code; -1 = frozen at its value at `time`
+};
+
+const char* fault_kind_name(FaultEvent::Kind kind);
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -32,6 +46,7 @@ struct Scenario {
   double run_start = 0.0;                 // [s] run command from here
   int log_decimation = 1;                 // ISR periods per trace row
   int dlog_prescaler = 1;
+  std::vector<FaultEvent> faults;         // sorted by time
 };
 
 // Reads a scenario file (and the motor file it names); throws afo::cfg::ConfigError.
