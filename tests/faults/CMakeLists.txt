@@ -1,0 +1,7 @@
+# Fault injection: one scenario per [[fault]] kind (scenarios/fault_*.toml), checked from its run:
+# fault code, detection time (docs/reliability.md), PWM off and currents bounded after the trip,
+# no non-finite value; and the reader's rejections of bad [[fault]] tables.
+add_executable(test_faults test_faults.cpp)
+target_link_libraries(test_faults PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
+target_compile_definitions(test_faults PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "faults")
