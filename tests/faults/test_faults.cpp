@@ -121,9 +121,9 @@ TEST(Faults, OpenPhaseRealisticTripsWithThePhase) {
 
 TEST(Faults, CurrentOffsetStepTripsOnTheCurrentSum) {
   const FaultRun r = run_fault("scenarios/fault_current_offset_step.toml");
-  // 200 counts = 0.24 A against 0.125 A + 5 % of the largest phase current: 1 ms (10 periods).
+  // 200 counts = 0.49 A against 0.125 A + 5 % of the largest phase current: 1 ms (10 periods).
   expect_safe_trip(r, afo::fw::kFaultCurrentSensor, 1.1e-3);
-  // The snapshot ends with the tripping sample: it carries the offset (0.24 A in phase a).
+  // The snapshot ends with the tripping sample: it carries the offset (0.49 A in phase a).
   EXPECT_GT(r.snapshot_last_current, 0.2);
 }
 
