@@ -28,6 +28,9 @@ const char* fault_name(int code) {
     case 9: return "estimator speed out of range";
     case 10: return "estimator diverged (current error persistently large)";
     case 11: return "stall (torque at limit, speed not approaching the reference)";
+    case 12: return "open phase";
+    case 13: return "current ADC channel stuck";
+    case 14: return "current sensor fault (phase currents do not sum to zero)";
     default: return "unknown";
   }
 }
