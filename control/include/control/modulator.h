@@ -22,7 +22,7 @@ template <typename T>
 struct ModulatorParams {
   T dead_time_fraction;  // t_d / T
   T device_drop;         // v_0 [pu]
-  T inv_current_band;    // 1 / i_band [1/pu]
+  T current_band;        // i_band [pu]
   T max_modulation;      // usable fraction of the linear limit V_dc/sqrt(3) (e.g. 0.95)
   bool compensate;       // dead-time compensation on/off
 };
@@ -36,7 +36,7 @@ struct ModulatorOutput {
 
 template <typename T>
 inline T dead_time_loss(const ModulatorParams<T>& p, T vdc, T current) {
-  const T f = num::clamp(current * p.inv_current_band, T(-1.0f), T(1.0f));
+  const T f = num::clamp(num::div(current, p.current_band), T(-1.0f), T(1.0f));
   return (vdc * p.dead_time_fraction + p.device_drop) * f;
 }
 

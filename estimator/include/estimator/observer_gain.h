@@ -71,7 +71,7 @@ ObserverGainPlan<T> plan_observer_gain(const ObserverModel<T>& m, T rs_pu, Obser
   g.h2_per_w = -km1 * g.inv_n;
   const T d = g.k1 + m.n * g.h1 - gamma;
   const T c = gamma - g.k1 + m.inv_sigma_tr;
-  g.tr_d = m.tr_over_h * d;
+  g.tr_d = m.tr_over_h_64 * (d * T(64.0f));  // = (T_r/h) d; scaling by 64 is exact in floating point
   g.inv_rho = d < zero ? num::div(c, -d) : zero;
   g.slip_margin = slip_margin_step;
   return g;

@@ -363,9 +363,9 @@ inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::Adc
   for (int k = 0; k < 3; ++k) {
     const int32_t code = static_cast<int32_t>(adc.current[k]);
     at_rail = at_rail || code == 0 || code == static_cast<int32_t>(p.adc_max);
-    i_phase[k] = T(static_cast<float>(code - s.offset[k])) * p.current_per_count;
+    i_phase[k] = num::times_int(p.current_per_count, code - s.offset[k]);
   }
-  s.vdc = T(static_cast<float>(adc.vdc)) * p.vdc_per_count;
+  s.vdc = num::times_int(p.vdc_per_count, static_cast<int32_t>(adc.vdc));
   s.i_ab = ctl::clarke(i_phase[0], i_phase[1], i_phase[2]);
   for (int k = 0; k < 3; ++k) {
     s.i_phase[k] = i_phase[k];

@@ -152,7 +152,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
 
   p.modulator.dead_time_fraction = T(c.board.dead_time * c.board.pwm_frequency);
   p.modulator.device_drop = T(c.board.device_drop / b.voltage);
-  p.modulator.inv_current_band = T(b.current / c.control.deadtime_current_band);
+  p.modulator.current_band = T(c.control.deadtime_current_band / b.current);
   p.modulator.max_modulation = T(c.control.voltage_margin);
   p.modulator.compensate = c.control.deadtime_compensation;
 
@@ -185,7 +185,8 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   o.a4 = T(om.a4);
   o.a5 = T(om.a5);
   o.b = T(om.b);
-  o.tr_over_h = T(om.tr_over_h);
+  o.tr_over_h = T(om.tr_over_h);  // saturates in Q24; the ISR uses tr_over_h_64
+  o.tr_over_h_64 = T(om.tr_over_h_64);
   o.inv_sigma_tr = T(om.inv_sigma_tr);
   o.speed_to_step = T(om.speed_to_step);
   const EstimatorDesign& e = c.estimator;

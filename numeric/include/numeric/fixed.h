@@ -152,6 +152,10 @@ class Fixed {
   static Fixed lsb() { return from_raw(1); }
 
   int32_t raw() const { return raw_; }
+  // this * n for an integer n, exact (wrapping like operator*).
+  Fixed times(int32_t n) const {
+    return from_raw(fixed_detail::wrap64(static_cast<int64_t>(raw_) * n));
+  }
   float to_float() const { return static_cast<float>(raw_) * (1.0f / static_cast<float>(static_cast<int32_t>(1) << Q)); }
 
   Fixed operator-() const { return from_raw(fixed_detail::wrap(0u - static_cast<uint32_t>(raw_))); }
@@ -234,6 +238,11 @@ inline Fixed<Q> abs(Fixed<Q> x) {
   if (x.raw() >= 0) return x;
   return x == Fixed<Q>::min() ? Fixed<Q>::max() : -x;
 }
+template <int Q>
+inline Fixed<Q> times_int(Fixed<Q> step, int32_t n) {
+  return step.times(n);
+}
+
 template <int Q>
 inline Fixed<Q> div(Fixed<Q> num, Fixed<Q> den) {
   return num / den;

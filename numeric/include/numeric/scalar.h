@@ -7,6 +7,7 @@
 // provides the same overloads (numeric/fixed.h) replaces float without rewriting the math.
 // Literals are written T(0.5f): identity for float, a conversion for fixed point.
 #include <math.h>
+#include <stdint.h>
 
 namespace afo {
 namespace num {
@@ -17,6 +18,10 @@ inline float cos(float x) { return ::cosf(x); }
 inline float atan2(float y, float x) { return ::atan2f(y, x); }
 inline float abs(float x) { return x < 0.0f ? -x : x; }
 inline float to_float(float x) { return x; }
+
+// step * n for an integer n (ADC codes): exact in fixed point (an integer multiply of the raw
+// value), where converting n itself would saturate.
+inline float times_int(float step, int32_t n) { return step * static_cast<float>(n); }
 
 // Division that the fixed-point backend implements as a Q-format divide.
 inline float div(float num, float den) { return num / den; }
