@@ -19,43 +19,16 @@
 #include "hal_host/trace.h"
 #include "hal_host/trace_compare.h"
 #include "hal_host/trace_stats.h"
+#include "must_show.h"
 
 using namespace afo::host;
+using afo::test::Check;
+using afo::test::must_show;
 
 namespace {
 
 std::string path(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + "/" + rel; }
 
-
-struct Check {
-  std::string what;
-  double value;
-  double limit;
-};
-
-// The must-show column of issue 3, per scenario; `ideal` selects the first limit of "a / b".
-std::vector<Check> must_show(const std::string& name, bool ideal, const Trace& raw) {
-  const Trace c = smooth_trace(raw, 0.01);
-  std::vector<Check> out;
-  auto win = [&](double t0, double t1, WindowExpr e) { return window_stat(c, t0, t1, e, WindowOp::max); };
-  if (name == "paper_fig11_zero_speed_rs_mismatch") {
-    out.push_back({"max rs_rel_err over [5, 8]", win(5, 8, WindowExpr::rs_rel_err), 0.03});
-    out.push_back({"max |omega_hat - omega_m| over [5, 8]", win(5, 8, WindowExpr::abs_err_hat), ideal ? 0.3 : 0.6});
-    out.push_back({"max |omega_m| over [5, 8]", win(5, 8, WindowExpr::abs_omega), ideal ? 0.3 : 0.4});
-  } else if (name == "paper_fig12_reversal_3" || name == "paper_fig13_reversal_1" ||
-             name == "paper_fig15_reversal_250_fw") {
-    const double lim = name == "paper_fig12_reversal_3" ? 0.3 : name == "paper_fig13_reversal_1" ? 0.2 : 2.5;
-    const SegmentStats s = segment_stats(c, 1.0);
-    out.push_back({"steady segments found", static_cast<double>(-s.segments), -3.0});
-    out.push_back({"worst mean |omega_hat - omega_m| in steady segments", s.worst_mean_err_hat, lim});
-    out.push_back({"worst |mean omega_m - omega_ref| in steady segments", s.worst_track, lim});
-  } else if (name == "paper_fig14_zero_speed_load_step") {
-    out.push_back({"max |omega_m| over [4, 8]", win(4, 8, WindowExpr::abs_omega), ideal ? 0.5 : 1.0});
-    out.push_back({"max |omega_hat - omega_m| over [4, 8]", win(4, 8, WindowExpr::abs_err_hat), ideal ? 0.3 : 1.0});
-  }
-  out.push_back({"first fault time (none = -1)", first_fault_time(raw), -1.0});
-  return out;
-}
 
 // Scenarios whose must-show figures are not met yet (measured figures in docs/results.md).
 const std::set<std::string> kKnownShortfalls = {"paper_fig11_zero_speed_rs_mismatch",

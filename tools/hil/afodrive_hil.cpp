@@ -43,10 +43,12 @@ int main(int argc, char** argv) {
   std::string trace_path;
   bool no_plot = false;
   bool fixed_columns = false;
+  bool fixed_point = false;
   app.add_option("scenario", scenario_path, "scenario file (TOML)")->required();
   app.add_option("--out", out_dir, "output folder for trace and plot");
   app.add_option("--trace", trace_path, "trace file (default OUT/<scenario name>.csv)");
   app.add_flag("--no-plot", no_plot, "do not render the PNG plot");
+  app.add_flag("--fixed-point", fixed_point, "run the firmware built with the Q24 fixed-point scalar");
   app.add_flag("--fixed-columns", fixed_columns,
                "write only the 19 fixed columns, 7 significant digits (committed regression traces)");
   CLI11_PARSE(app, argc, argv);
@@ -66,15 +68,21 @@ int main(int argc, char** argv) {
     std::vector<std::string> cols = afo::host::trace_columns();
     if (fixed_columns) cols.resize(afo::host::kFixedTraceColumns);
     afo::host::TraceWriter trace(trace_path, cols, fixed_columns ? 7 : 9);
-    afo::host::HilSimulation sim(scenario);
-    s = sim.run(&trace);
+    if (fixed_point) {
+      afo::host::FixedHilSimulation sim(scenario);
+      s = sim.run(&trace);
+    } else {
+      afo::host::HilSimulation sim(scenario);
+      s = sim.run(&trace);
+    }
     trace.close();
   } catch (const std::exception& e) {
     std::cerr << "afodrive-hil: " << e.what() << "\n";
     return 3;
   }
 
-  std::printf("scenario      %s (%s)\n", scenario.name.c_str(), scenario_path.c_str());
+  std::printf("scenario      %s (%s)%s\n", scenario.name.c_str(), scenario_path.c_str(),
+              fixed_point ? ", firmware in Q24 fixed point" : "");
   std::printf("simulated     %.3f s in %.2f s wall (%.1fx real time), %llu periods, %.2f solver steps/period\n",
               s.simulated, s.wall_seconds, s.simulated / s.wall_seconds, static_cast<unsigned long long>(s.periods),
               s.periods ? static_cast<double>(s.solver_steps) / static_cast<double>(s.periods) : 0.0);

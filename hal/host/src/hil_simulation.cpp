@@ -1,3 +1,5 @@
+#include "numeric/fixed.h"  // before any firmware header: see hil_simulation.h
+
 #include "hal_host/hil_simulation.h"
 
 #include <algorithm>
@@ -8,17 +10,20 @@ namespace afo::host {
 
 using afo::fw::DlogChannel;
 
-HilSimulation::HilSimulation(const Scenario& scenario) : scenario_(scenario) {
+template <typename T>
+BasicHilSimulation<T>::BasicHilSimulation(const Scenario& scenario) : scenario_(scenario) {
   plant_ = std::make_unique<afo::plant::Plant>(scenario_.plant);
   hal_ = std::make_unique<HostHal>(*plant_, scenario_.drive.board.pwm_period_counts,
                                    1.1 * scenario_.drive.protection.overcurrent);
-  drive_ = std::make_unique<afo::fw::Drive<float>>(afo::fw::make_drive_params<float>(scenario_.drive),
+  drive_ = std::make_unique<afo::fw::Drive<T>>(afo::fw::make_drive_params<T>(scenario_.drive),
                                                    static_cast<int16_t>(scenario_.dlog_prescaler));
 }
 
-HilSimulation::~HilSimulation() = default;
+template <typename T>
+BasicHilSimulation<T>::~BasicHilSimulation() = default;
 
-afo::fw::DriveCommand HilSimulation::command_at(double t) const {
+template <typename T>
+afo::fw::DriveCommand BasicHilSimulation<T>::command_at(double t) const {
   afo::fw::DriveCommand c;
   c.run = t >= scenario_.run_start;
   c.speed_ref = static_cast<float>(scenario_.speed_reference.at(t));
@@ -28,7 +33,8 @@ afo::fw::DriveCommand HilSimulation::command_at(double t) const {
   return c;
 }
 
-void HilSimulation::step() {
+template <typename T>
+void BasicHilSimulation<T>::step() {
   // Faults due by now act on this ISR's ADC sample and on the coming period.
   const double now = plant_->time();
   while (next_fault_ < scenario_.faults.size() && scenario_.faults[next_fault_].time <= now + 0.5 * plant_->period()) {
@@ -54,7 +60,8 @@ void HilSimulation::step() {
   logged_duty_ = hal_->active_duty();
 }
 
-std::vector<double> HilSimulation::trace_row() const {
+template <typename T>
+std::vector<double> BasicHilSimulation<T>::trace_row() const {
   const afo::plant::PlantTruth& x = plant_->truth();
   const afo::hal::DlogRecord& r = hal_->last_record();
   const auto ch = [&](DlogChannel c) { return static_cast<double>(r.channel[c]); };
@@ -95,7 +102,8 @@ std::vector<double> HilSimulation::trace_row() const {
           ch(afo::fw::kDlogInnovation)};
 }
 
-RunSummary HilSimulation::run(TraceWriter* trace, const std::function<void(const std::vector<double>&)>& on_row) {
+template <typename T>
+RunSummary BasicHilSimulation<T>::run(TraceWriter* trace, const std::function<void(const std::vector<double>&)>& on_row) {
   RunSummary s;
   const double period = plant_->period();
   const uint64_t n = static_cast<uint64_t>(std::llround(scenario_.duration / period));
@@ -153,15 +161,25 @@ RunSummary HilSimulation::run(TraceWriter* trace, const std::function<void(const
   return s;
 }
 
-Trace run_scenario_trace(const Scenario& scenario, RunSummary* summary) {
+template class BasicHilSimulation<float>;
+template class BasicHilSimulation<FixedScalar>;
+
+Trace run_scenario_trace(const Scenario& scenario, RunSummary* summary, bool fixed_point) {
   Trace t;
   t.names = trace_columns();
   std::vector<std::vector<double>*> cols;
   for (const auto& n : t.names) cols.push_back(&t.cols[n]);
-  HilSimulation sim(scenario);
-  const RunSummary s = sim.run(nullptr, [&](const std::vector<double>& row) {
+  const auto on_row = [&](const std::vector<double>& row) {
     for (size_t k = 0; k < cols.size(); ++k) cols[k]->push_back(row[k]);
-  });
+  };
+  RunSummary s;
+  if (fixed_point) {
+    FixedHilSimulation sim(scenario);
+    s = sim.run(nullptr, on_row);
+  } else {
+    HilSimulation sim(scenario);
+    s = sim.run(nullptr, on_row);
+  }
   if (summary) *summary = s;
   return t;
 }

@@ -1,6 +1,12 @@
 #pragma once
-// The host closed loop: the unchanged firmware (afo::fw::Drive<float>) running in its ISR against
-// the simulated power stage through HostHal. The plant owns time.
+// The host closed loop: the unchanged firmware (afo::fw::Drive<T>) running in its ISR against
+// the simulated power stage through HostHal. The plant owns time. T is the firmware's scalar:
+// float (HilSimulation) or the Q24 fixed-point type (FixedHilSimulation), from the same source.
+//
+// The fixed-point overloads must be declared before the firmware templates are defined (the
+// firmware calls num:: functions by qualified name), hence numeric/fixed.h comes first.
+#include "numeric/fixed.h"
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -32,10 +38,11 @@ struct RunSummary {
   uint64_t solver_steps = 0;
 };
 
-class HilSimulation {
+template <typename T>
+class BasicHilSimulation {
  public:
-  explicit HilSimulation(const Scenario& scenario);
-  ~HilSimulation();
+  explicit BasicHilSimulation(const Scenario& scenario);
+  ~BasicHilSimulation();
 
   // Runs the whole scenario. If `trace` is given, one row per log_decimation periods with
   // trace_columns(). `on_row` (optional) sees every logged row too.
@@ -48,14 +55,14 @@ class HilSimulation {
 
   const Scenario& scenario() const { return scenario_; }
   afo::plant::Plant& plant() { return *plant_; }
-  afo::fw::Drive<float>& drive() { return *drive_; }
+  afo::fw::Drive<T>& drive() { return *drive_; }
   HostHal& hal() { return *hal_; }
 
  private:
   Scenario scenario_;
   std::unique_ptr<afo::plant::Plant> plant_;
   std::unique_ptr<HostHal> hal_;
-  std::unique_ptr<afo::fw::Drive<float>> drive_;
+  std::unique_ptr<afo::fw::Drive<T>> drive_;
   afo::fw::DriveCommand last_command_;
   float prev_v_alpha_ = 0.0f, prev_v_beta_ = 0.0f;
   std::array<double, 3> logged_duty_{};
@@ -67,7 +74,14 @@ class HilSimulation {
   double injection_time() const { return first_injection_; }
 };
 
-// Runs a scenario and returns its trace in memory (trace_columns(), every log_decimation periods).
-Trace run_scenario_trace(const Scenario& scenario, RunSummary* summary = nullptr);
+using FixedScalar = afo::num::Fixed<24>;  // IQmath's GLOBAL_Q = 24 (numeric/fixed.h)
+using HilSimulation = BasicHilSimulation<float>;
+using FixedHilSimulation = BasicHilSimulation<FixedScalar>;
+extern template class BasicHilSimulation<float>;
+extern template class BasicHilSimulation<FixedScalar>;
+
+// Runs a scenario and returns its trace in memory (trace_columns(), every log_decimation periods),
+// with the float or the fixed-point firmware.
+Trace run_scenario_trace(const Scenario& scenario, RunSummary* summary = nullptr, bool fixed_point = false);
 
 }  // namespace afo::host
