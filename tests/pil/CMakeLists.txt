@@ -5,6 +5,11 @@ set(AFO_PIL_INCLUDE ${CMAKE_SOURCE_DIR}/hal/cortex_m/include)
 add_executable(afo-pil-replay-host ${CMAKE_CURRENT_LIST_DIR}/host_replay_main.cpp)
 target_include_directories(afo-pil-replay-host PRIVATE ${AFO_PIL_INCLUDE})
 target_link_libraries(afo-pil-replay-host PRIVATE afo_firmware afo_warnings)
+# The same replay with the firmware in Q24 fixed point (AFO_SCALAR=fixed on target).
+add_executable(afo-pil-replay-host-fixed ${CMAKE_CURRENT_LIST_DIR}/host_replay_main.cpp)
+target_include_directories(afo-pil-replay-host-fixed PRIVATE ${AFO_PIL_INCLUDE})
+target_compile_definitions(afo-pil-replay-host-fixed PRIVATE AFO_SCALAR_FIXED=1)
+target_link_libraries(afo-pil-replay-host-fixed PRIVATE afo_firmware afo_warnings)
 
 # The recorder is compiled here (it is a source of hal/host; afo_hal_host may list it too).
 add_library(afo_pil_recorder STATIC ${CMAKE_SOURCE_DIR}/hal/host/src/isr_recorder.cpp)
@@ -26,16 +31,26 @@ if(AFO_ARM_GXX_HOST_SIDE)
     INSTALL_COMMAND ""
     BUILD_BYPRODUCTS ${m4_dir}/afo_pil_m4.elf)
   set(AFO_PIL_M4_ELF ${m4_dir}/afo_pil_m4.elf)
+  set(m4_fixed_dir ${CMAKE_BINARY_DIR}/m4_fixed)
+  ExternalProject_Add(afo_pil_m4_fixed_image
+    SOURCE_DIR ${CMAKE_SOURCE_DIR}/hal/cortex_m
+    BINARY_DIR ${m4_fixed_dir}
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${CMAKE_SOURCE_DIR}/toolchain/arm-none-eabi-gcc.cmake -DAFO_SCALAR=fixed
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS ${m4_fixed_dir}/afo_pil_m4.elf)
+  set(AFO_PIL_M4_FIXED_ELF ${m4_fixed_dir}/afo_pil_m4.elf)
 endif()
 
 add_executable(test_pil ${CMAKE_CURRENT_LIST_DIR}/test_pil.cpp)
 target_link_libraries(test_pil PRIVATE afo_pil_recorder GTest::gtest_main afo_warnings)
 target_compile_definitions(test_pil PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   AFO_PIL_HOST_REPLAY="$<TARGET_FILE:afo-pil-replay-host>"
+  AFO_PIL_HOST_REPLAY_FIXED="$<TARGET_FILE:afo-pil-replay-host-fixed>" AFO_PIL_M4_FIXED_ELF="${AFO_PIL_M4_FIXED_ELF}"
   AFO_PIL_M4_ELF="${AFO_PIL_M4_ELF}" AFO_QEMU_ARM="${AFO_QEMU_ARM_HOST_SIDE}")
-add_dependencies(test_pil afo-pil-replay-host)
+add_dependencies(test_pil afo-pil-replay-host afo-pil-replay-host-fixed)
 if(TARGET afo_pil_m4_image)
-  add_dependencies(test_pil afo_pil_m4_image)
+  add_dependencies(test_pil afo_pil_m4_image afo_pil_m4_fixed_image)
 endif()
 gtest_discover_tests(test_pil DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "pil" TIMEOUT 900)
 
@@ -44,8 +59,8 @@ find_program(AFO_ARM_SIZE_HOST_SIDE arm-none-eabi-size)
 add_executable(afo-pil-bench ${CMAKE_CURRENT_LIST_DIR}/pil_bench.cpp)
 target_link_libraries(afo-pil-bench PRIVATE afo_pil_recorder afo_warnings)
 target_compile_definitions(afo-pil-bench PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  AFO_PIL_M4_ELF="${AFO_PIL_M4_ELF}" AFO_QEMU_ARM="${AFO_QEMU_ARM_HOST_SIDE}"
+  AFO_PIL_M4_ELF="${AFO_PIL_M4_ELF}" AFO_PIL_M4_FIXED_ELF="${AFO_PIL_M4_FIXED_ELF}" AFO_QEMU_ARM="${AFO_QEMU_ARM_HOST_SIDE}"
   AFO_ARM_SIZE_TOOL="$<$<BOOL:${AFO_ARM_SIZE_HOST_SIDE}>:${AFO_ARM_SIZE_HOST_SIDE}>")
 if(TARGET afo_pil_m4_image)
-  add_dependencies(afo-pil-bench afo_pil_m4_image)
+  add_dependencies(afo-pil-bench afo_pil_m4_image afo_pil_m4_fixed_image)
 endif()

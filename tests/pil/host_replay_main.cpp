@@ -1,6 +1,8 @@
 // The PIL replay (hal_cortex_m/replay.h) compiled natively: the same loop and HAL as the
 // Cortex-M4F image, with stdio instead of semihosting and no cost measurement.
 //   afo-pil-replay-host IN.bin OUT.bin   -> exit status as the target's (0 = ok)
+#include "hal_cortex_m/scalar_choice.h"  // first: see the header
+
 #include <cstdio>
 
 #include "hal_cortex_m/replay.h"
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
   std::FILE* out = std::fopen(argv[2], "wb");
   if (!out) return 3;
   StdioIo io(in, out);
-  const int32_t result = afo::pil::replay<float>(io, 0u, 0u);
+  const int32_t result = afo::pil::replay<afo::pil::ReplayScalar>(io, 0u, 0u);
   std::fclose(in);
   if (std::fclose(out) != 0) return 13;
   return result;

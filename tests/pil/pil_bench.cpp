@@ -28,7 +28,13 @@ const char* state_label(int32_t id) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string elf = AFO_PIL_M4_ELF, qemu = AFO_QEMU_ARM, size_tool = AFO_ARM_SIZE_TOOL;
+  // --fixed: the Q24 fixed-point image (AFO_SCALAR=fixed) on a recording of the Q24 closed loop.
+  const bool fixed = argc > 1 && std::string(argv[1]) == "--fixed";
+  if (fixed) {
+    --argc;
+    ++argv;
+  }
+  const std::string elf = fixed ? AFO_PIL_M4_FIXED_ELF : AFO_PIL_M4_ELF, qemu = AFO_QEMU_ARM, size_tool = AFO_ARM_SIZE_TOOL;
   if (elf.empty() || qemu.empty() || !std::filesystem::exists(elf)) {
     std::printf("afo-pil-bench: skipped (needs arm-none-eabi-g++ and qemu-system-arm; image: '%s')\n", elf.c_str());
     return 0;
@@ -37,7 +43,9 @@ int main(int argc, char** argv) {
   double seconds = argc > 2 ? std::atof(argv[2]) : afo::host::load_scenario(scenario).duration;
   const std::string dir = std::filesystem::temp_directory_path().string() + "/afo_pil_bench_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
-  const afo::host::IsrRecording rec = afo::pil_test::record_scenario(scenario, seconds);
+  const afo::host::IsrRecording rec =
+      fixed ? afo::pil_test::record_scenario<afo::host::FixedHilSimulation>(scenario, seconds)
+            : afo::pil_test::record_scenario(scenario, seconds);
   afo::host::write_recording(dir + "/in.bin", rec);
   const int rc = afo::pil_test::run_command(afo::pil_test::qemu_command(qemu, elf, dir + "/in.bin", dir + "/out.bin"));
   if (rc != 0) {
@@ -65,7 +73,7 @@ int main(int argc, char** argv) {
       ++a->n;
     }
   }
-  std::printf("  instructions per ISR (Drive<float>::on_pwm_interrupt, incl. DLOG record):\n");
+  std::printf("  instructions per ISR (Drive<%s>::on_pwm_interrupt, incl. DLOG record):\n", fixed ? "Fixed<24>" : "float");
   std::printf("    %-12s %8s %10s %10s\n", "state", "ISRs", "mean", "worst");
   for (const auto& [id, a] : by_state)
     std::printf("    %-12s %8zu %10.0f %10.0f\n", state_label(id), a.n, a.sum / static_cast<double>(a.n), a.worst);

@@ -25,9 +25,10 @@ inline std::string qemu_command(const std::string& qemu, const std::string& elf,
          " > " + out + ".log 2>&1";
 }
 
+template <class Sim = afo::host::HilSimulation>
 inline afo::host::IsrRecording record_scenario(const std::string& scenario_path, double seconds) {
   afo::host::Scenario sc = afo::host::load_scenario(scenario_path);
-  afo::host::HilSimulation sim(sc);
+  Sim sim(sc);
   const auto periods = static_cast<uint64_t>(std::llround(seconds * sc.drive.board.pwm_frequency));
   return afo::host::record_isrs(sim, periods);
 }

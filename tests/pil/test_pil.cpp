@@ -135,4 +135,54 @@ TEST_F(Pil, CortexM4ReplayUnderQemuMatchesTheHostBuild) {
   }
 }
 
+// The firmware in Q24 fixed point (AFO_SCALAR=fixed): integer arithmetic only inside the ISR
+// math, so the host replay and the Cortex-M4F image must agree bit for bit over the whole run.
+class PilFixed : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    recording_ = new IsrRecording(afo::pil_test::record_scenario<afo::host::FixedHilSimulation>(
+        std::string(AFO_SOURCE_DIR) + "/scenarios/default.toml", kSeconds));
+    afo::host::write_recording(temp("in_fixed.bin"), *recording_);
+  }
+  static void TearDownTestSuite() {
+    delete recording_;
+    recording_ = nullptr;
+  }
+  static size_t mismatches(const ReplayOutputs& got, const std::vector<afo::pil::IsrOutput>& want, size_t& first) {
+    size_t m = 0;
+    first = want.size();
+    for (size_t k = 0; k < want.size() && k < got.outputs.size(); ++k)
+      if (afo::host::comparable_words(got.outputs[k]) != afo::host::comparable_words(want[k]))
+        if (m++ == 0) first = k;
+    return m;
+  }
+  static IsrRecording* recording_;
+};
+IsrRecording* PilFixed::recording_ = nullptr;
+
+TEST_F(PilFixed, HostReplayIsBitIdenticalToTheClosedLoop) {
+  const std::string out = temp("host_fixed_out.bin");
+  ASSERT_EQ(afo::pil_test::run_command(std::string(AFO_PIL_HOST_REPLAY_FIXED) + " " + temp("in_fixed.bin") + " " + out), 0);
+  const ReplayOutputs got = afo::host::read_outputs(out);
+  ASSERT_EQ(got.outputs.size(), recording_->outputs.size());
+  size_t first = 0;
+  EXPECT_EQ(mismatches(got, recording_->outputs, first), 0u) << "first mismatch at ISR " << first;
+}
+
+TEST_F(PilFixed, CortexM4ReplayUnderQemuIsBitIdentical) {
+  const std::string elf = AFO_PIL_M4_FIXED_ELF, qemu = AFO_QEMU_ARM;
+  if (elf.empty()) GTEST_SKIP() << "arm-none-eabi-g++ not found at configure time: no Cortex-M4F image";
+  if (qemu.empty()) GTEST_SKIP() << "qemu-system-arm not found at configure time";
+  if (!std::filesystem::exists(elf)) GTEST_SKIP() << "Cortex-M4F image not built: " << elf;
+  const std::string out = temp("m4_fixed_out.bin");
+  const int rc = afo::pil_test::run_command(afo::pil_test::qemu_command(qemu, elf, temp("in_fixed.bin"), out));
+  ASSERT_EQ(rc, 0) << "QEMU run failed (exit " << rc << "), log in " << out << ".log";
+  const ReplayOutputs m4 = afo::host::read_outputs(out);
+  ASSERT_EQ(m4.outputs.size(), recording_->outputs.size());
+  size_t first = 0;
+  const size_t m = mismatches(m4, recording_->outputs, first);
+  std::printf("Cortex-M4F (QEMU), Q24 build, vs the host closed loop: %zu of %zu ISRs differ\n", m, m4.outputs.size());
+  EXPECT_EQ(m, 0u) << "first mismatch at ISR " << first;
+}
+
 }  // namespace

@@ -10,6 +10,8 @@
 // counts the 25 MHz system clock of the board, so ticks are proportional to instructions. The
 // trailer carries a calibration (the ticks of an empty measurement and of a loop of
 // kCalibrationInstructions instructions), from which tools turn ticks into instructions.
+#include "hal_cortex_m/scalar_choice.h"  // first: see the header
+
 #include <stdint.h>
 
 #include "hal_cortex_m/replay.h"
@@ -122,7 +124,7 @@ int main() {
   calibration_loop();
   const uint32_t t_loop = io.timer_elapsed(t0);
   (void)kCalibrationInstructions;
-  const int32_t result = afo::pil::replay<float>(io, t_empty, t_loop);
+  const int32_t result = afo::pil::replay<afo::pil::ReplayScalar>(io, t_empty, t_loop);
   sh::close(in);
   sh::close(out);
   return result;

@@ -77,7 +77,8 @@ std::runtime_error file_error(const std::string& path, const std::string& what) 
 
 }  // namespace
 
-IsrRecording record_isrs(HilSimulation& sim, uint64_t periods) {
+template <class Sim>
+IsrRecording record_isrs_impl(Sim& sim, uint64_t periods) {
   IsrRecording rec;
   rec.config = sim.scenario().drive;
   rec.dlog_prescaler = sim.scenario().dlog_prescaler;
@@ -95,6 +96,9 @@ IsrRecording record_isrs(HilSimulation& sim, uint64_t periods) {
   }
   return rec;
 }
+
+IsrRecording record_isrs(HilSimulation& sim, uint64_t periods) { return record_isrs_impl(sim, periods); }
+IsrRecording record_isrs(FixedHilSimulation& sim, uint64_t periods) { return record_isrs_impl(sim, periods); }
 
 void write_recording(const std::string& path, const IsrRecording& r) {
   std::ofstream f(path, std::ios::binary);

@@ -34,6 +34,7 @@ struct ReplayOutputs {
 // HostHal: the ADC frame carries seeded noise, so it must be captured as the firmware reads it,
 // not sampled a second time.
 IsrRecording record_isrs(HilSimulation& sim, uint64_t periods);
+IsrRecording record_isrs(FixedHilSimulation& sim, uint64_t periods);  // the firmware in Q24
 
 // Files (pil_format.h); throw std::runtime_error naming the file on failure.
 void write_recording(const std::string& path, const IsrRecording& recording);
