@@ -4,7 +4,7 @@
 #   make bench  benchmarks (not part of make test)
 DEB_PACKAGES := cmake make g++ libeigen3-dev libsundials-dev libtomlplusplus-dev libcli11-dev \
                 libgtest-dev python3-matplotlib python3-numpy \
-                gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
+                gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm clang libclang-rt-14-dev
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 SHELL := /bin/bash
 PRESET ?= release

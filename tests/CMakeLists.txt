@@ -6,3 +6,6 @@ foreach(d config plant design numeric estimator control firmware hil regression 
     add_subdirectory(${d})
   endif()
 endforeach()
+
+# Fuzz targets for the input parsers (issue 7), built with clang.
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake)

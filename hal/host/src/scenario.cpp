@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "config/toml_reader.h"
@@ -262,7 +263,9 @@ Scenario load_scenario(const std::string& path) {
   s.duration = sc.positive("duration", "s");
   std::string motor_file = afo::cfg::resolve_relative(path, sc.string("motor"));
   afo::cfg::MotorParams motor;
-  if (!std::ifstream(motor_file).good()) sc.fail("motor", "cannot open motor file " + motor_file);
+  // A regular file only: a device or a directory named here must be an error, not a hang.
+  if (!std::filesystem::is_regular_file(motor_file) || !std::ifstream(motor_file).good())
+    sc.fail("motor", "cannot open motor file " + motor_file + " (must be a readable regular file)");
   motor = afo::cfg::load_motor_file(motor_file);  // its errors name the motor file, line and key
   s.plant.motor = motor;
   std::string mode = sc.string_or("mode", "sensorless");
@@ -438,7 +441,8 @@ Scenario load_scenario(const std::string& path) {
     // Gains written by `afodrive-design --emit-config` (the same file a target build consumes).
     if (t->has("gains_file")) {
       const std::string gf = afo::cfg::resolve_relative(path, t->string("gains_file"));
-      if (!std::ifstream(gf).good()) t->fail("gains_file", "cannot open " + gf);
+      if (!std::filesystem::is_regular_file(gf) || !std::ifstream(gf).good())
+        t->fail("gains_file", "cannot open " + gf + " (must be a readable regular file)");
       TomlReader g(gf);
       TableView gr = g.root();
       TableView obs = gr.table("observer");

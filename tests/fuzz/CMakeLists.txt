@@ -1,0 +1,22 @@
+# Fuzz targets (libFuzzer), built with clang as a separate project (see tests/fuzz/fuzz.cmake) and
+# run for a bounded time by CTest on a committed seed corpus.
+cmake_minimum_required(VERSION 3.22)
+project(afodrive_fuzz CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+get_filename_component(AFO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+find_package(tomlplusplus REQUIRED)
+set(AFO_PARSER_SOURCES
+  ${AFO_ROOT}/config/src/toml_reader.cpp ${AFO_ROOT}/config/src/motor_file.cpp
+  ${AFO_ROOT}/hal/host/src/scenario.cpp ${AFO_ROOT}/hal/host/src/trace.cpp)
+foreach(kind MOTOR SCENARIO TRACE)
+  string(TOLOWER ${kind} name)
+  add_executable(fuzz_${name} src/fuzz_inputs.cpp ${AFO_PARSER_SOURCES})
+  target_compile_definitions(fuzz_${name} PRIVATE AFO_FUZZ_${kind}=1)
+  target_include_directories(fuzz_${name} PRIVATE ${AFO_ROOT}/config/include ${AFO_ROOT}/hal/host/include
+    ${AFO_ROOT}/plant_sim/include ${AFO_ROOT}/firmware/include ${AFO_ROOT}/estimator/include
+    ${AFO_ROOT}/control/include ${AFO_ROOT}/numeric/include ${AFO_ROOT}/hal/include)
+  target_compile_options(fuzz_${name} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${name} PRIVATE tomlplusplus::tomlplusplus)
+endforeach()
