@@ -343,11 +343,11 @@ TEST(Replay, AcceptsReorderedRenamedCopyOfRecordedTrace) {
   EXPECT_NEAR(s.mean_abs_err, o.mean_abs_err, 0.01);
 }
 
-// The synthetic inverter-fed steady state is exact for the observer's model: with the zero gain
-// the replayed estimate has no bias. With the product's stabilised gain it has one, of first order
-// in h: the gain term k (i_hat - i) holds the measured current over the period while the true
-// current rotates (estimator/adaptive_flux_observer.h), so the observer's fixed point is off by
-// about k h di/dt / 2. The figures are printed (and recorded as test properties), not asserted.
+// The synthetic inverter-fed steady state is exact for the observer's model, so the replayed
+// estimate must have no bias with either gain. This test found the bias the stabilised gain had
+// when the correction K (i_hat - i) was applied inside the exponential series with the measured
+// current held while i_hat rotated (-0.18 rad/s at 30 rad/s, 10 kHz); the correction is now held
+// over the step like the voltage (estimator/adaptive_flux_observer.h).
 TEST(Replay, SyntheticSteadyStateBiasByGainDesign) {
   const afo::cfg::MotorParams m = afo::cfg::paper_motor();
   for (double w : {30.0, 70.0})
@@ -382,6 +382,7 @@ TEST(Replay, SyntheticSteadyStateBiasByGainDesign) {
       RecordProperty("bias_stabilised_" + std::to_string(static_cast<int>(w)) + "_" + std::to_string(static_cast<int>(h * 1e6)) + "us",
                      std::to_string(bias[2]));
       EXPECT_LT(std::fabs(bias[0]), 0.002);
+      EXPECT_LT(std::fabs(bias[2]), 0.002);
     }
 }
 

@@ -60,7 +60,7 @@ ObserverGainPlan<T> plan_observer_gain(const ObserverModel<T>& m, T rs_pu, Obser
   const T zero = T(0.0f);
   const T one = T(1.0f);
   g.design = design;
-  g.inv_n = num::div(one, m.n);
+  g.inv_n = m.inv_n;
   const T gamma = rs_pu * m.rs_to_gamma;
   const T a1 = -(gamma + m.r_r);
   const T km1 = design == kGainZero ? zero : k - one;

@@ -40,6 +40,7 @@ struct ObserverModel {
   T r_r;           // rotor part of -a1, times h: Lm^2 Rr / (Lr^2 L_sigma) h
   T a2;            // n' h / T_r
   T n;             // n' (dimensionless in per unit)
+  T inv_n;         // 1/n', computed once (the gain plan needs it every step)
   T a4;            // a4' h
   T a5;            // -h / T_r
   T b;             // b' h
@@ -61,6 +62,7 @@ ObserverModel<T> make_observer_model(const MotorModelParams<T>& p, T h) {
   m.rs_nominal = p.rs / z_base;
   m.r_r = p.lm * p.lm * p.rr / (p.lr * p.lr * l_sigma) * h;
   m.n = n_si * p.flux_base / p.current_base;
+  m.inv_n = T(1.0f) / m.n;
   m.a2 = m.n / t_r * h;
   m.a4 = p.lm / t_r * p.current_base / p.flux_base * h;
   m.a5 = -h / t_r;

@@ -188,6 +188,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   o.tr_over_h = T(om.tr_over_h);  // saturates in Q24; the ISR uses tr_over_h_64
   o.tr_over_h_64 = T(om.tr_over_h_64);
   o.inv_sigma_tr = T(om.inv_sigma_tr);
+  o.inv_n = T(om.inv_n);
   o.speed_to_step = T(om.speed_to_step);
   const EstimatorDesign& e = c.estimator;
   p.observer.gain_design = static_cast<est::ObserverGainDesign>(e.gain_design);
