@@ -48,6 +48,8 @@ bench: build
 	./build/$(PRESET)/tools/afodrive-bench
 	./build/$(PRESET)/plant_sim/afo_bench_plant
 	./build/$(PRESET)/tests/pil/afo-pil-bench
+	./build/$(PRESET)/tests/pil/afo-pil-bench scenarios/paper_fig15_reversal_250_fw.toml
+	./build/$(PRESET)/tests/pil/afo-pil-bench scenarios/default.toml
 	./build/$(PRESET)/tests/pil/afo-pil-bench --fixed
 
 # Re-record the committed regression traces (tests/traces/), after an intended change: the diff

@@ -7,7 +7,8 @@
 #
 # No C++ standard library on target: -fno-exceptions -fno-rtti, linked by the C driver (hal/cortex_m
 # sets LINKER_LANGUAGE C), so libstdc++ is never pulled in; newlib
-# (nano) provides libm (sinf, cosf, atan2f, expf; sqrtf is the VSQRT instruction) and memcpy.
+# (nano) provides libm (expf at initialisation; the ISR's sin/cos are our own, numeric/scalar.h)
+# and memcpy.
 # Semihosting (file I/O, exit code) is our own, hal/cortex_m/src/semihosting.cpp, not rdimon.
 #
 # -ffp-contract=off: the FPU has fused multiply-add (VFMA) and GCC would contract a*b+c into it in

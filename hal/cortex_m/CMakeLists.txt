@@ -28,7 +28,10 @@ set_target_properties(afo_pil_m4 PROPERTIES SUFFIX ".elf" LINKER_LANGUAGE C CXX_
 target_include_directories(afo_pil_m4 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(afo_pil_m4 PRIVATE afo_firmware afo_target_warnings m)
 # -fstack-usage writes one .su file per object (bytes per function frame) for the stack report.
-target_compile_options(afo_pil_m4 PRIVATE -std=c++03 -O2 -g -fstack-usage)
+# -fno-math-errno: sqrtf becomes the VSQRT instruction (correctly rounded, like SSE's sqrtss on the
+# host, so results do not change). With errno semantics GCC calls newlib's sqrtf instead, about 25
+# instructions per call and several calls per ISR. The firmware never reads errno.
+target_compile_options(afo_pil_m4 PRIVATE -std=c++03 -O3 -g -fstack-usage -fno-math-errno)
 target_link_options(afo_pil_m4 PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld
                     -Wl,-Map=$<TARGET_FILE_DIR:afo_pil_m4>/afo_pil_m4.map)
 set_property(TARGET afo_pil_m4 APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an386.ld)

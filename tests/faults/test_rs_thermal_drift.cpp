@@ -1,7 +1,8 @@
 // The paper's promise under a temperature rise (issue 7, docs/reliability.md section 4):
 // rs_thermal_drift at 5 rad/s and 50 % load, the motor's Rs +50 % over 60 s, Rs adaptation on
 // from 1 s. The ideal variant runs in the default suite (2 s wall); the realistic one (switching
-// inverter, about 20 s wall) only with AFO_SLOW_TESTS=1 (label "slow").
+// inverter, about 25 s wall) only with AFO_SLOW_TESTS=1 (label "slow"). Both trace at full rate
+// (610k rows).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,10 +72,10 @@ TEST(RsThermalDrift, RealisticTracksRs) {
   const DriftFigures f = run_drift("scenarios/rs_thermal_drift.toml");
   EXPECT_EQ(f.fault, 0);
   EXPECT_LE(f.max_rs_error, 0.05);  // issue 7's figure
-  // Issue 7 asks for 0.5 rad/s. Measured 0.481 with the product's published gain (0.483 with the
-  // stabilised one; docs/reliability.md; 0.572 before the offset, dead-time and gain-mismatch
-  // work). On the 1 ms trace the 10 ms mean is a mean of 10 samples and keeps about 0.12 rad/s of
-  // aliased ISR-rate noise (the full-rate 10 ms mean measures 0.089), so the margin is small.
+  // Issue 7 asks for 0.5 rad/s. The scenario traces at full rate ([log] decimation = 1): on 1 ms
+  // rows the 10 ms mean is a mean of 10 samples and keeps about 0.12 rad/s (one sigma) of the
+  // estimate's ISR-rate noise, so its maximum over 6000 windows measured the noise (0.481 and, after
+  // a change of float rounding only, 0.508 rad/s) rather than the error (docs/reliability.md).
   std::printf("rs_thermal_drift (realistic): worst 10 ms mean |omega_hat - omega_m| after 1 s = %.3f rad/s\n",
               f.max_mean_error);
   EXPECT_LE(f.max_mean_error, 0.5);

@@ -1,5 +1,7 @@
 // afo-pil-bench: the ISR's cost on the Cortex-M4F under QEMU over a recorded closed-loop run.
-//   afo-pil-bench [SCENARIO.toml [SECONDS]]     (defaults: scenarios/default.toml, its duration)
+//   afo-pil-bench [--fixed] [SCENARIO.toml [SECONDS]]
+//     (defaults: scenarios/paper_fig12_reversal_3.toml, the heaviest ISR: switching inverter with
+//      dead-time compensation, Rs adaptation on from 0.5 s, reversals through zero; its duration)
 // Prints instructions per ISR call (worst and mean, overall and per drive state), the timer
 // calibration, code and RAM size (arm-none-eabi-size), the measured ISR stack depth (painted
 // stack) and the largest frames from -fstack-usage.
@@ -28,7 +30,8 @@ const char* state_label(int32_t id) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // --fixed: the Q24 fixed-point image (AFO_SCALAR=fixed) on a recording of the Q24 closed loop.
+  // --fixed: the fixed-point image (AFO_SCALAR=fixed: control Q24, estimator Q27) on a recording of
+  // that build's closed loop.
   const bool fixed = argc > 1 && std::string(argv[1]) == "--fixed";
   if (fixed) {
     --argc;
@@ -39,7 +42,7 @@ int main(int argc, char** argv) {
     std::printf("afo-pil-bench: skipped (needs arm-none-eabi-g++ and qemu-system-arm; image: '%s')\n", elf.c_str());
     return 0;
   }
-  const std::string scenario = argc > 1 ? argv[1] : std::string(AFO_SOURCE_DIR) + "/scenarios/default.toml";
+  const std::string scenario = argc > 1 ? argv[1] : std::string(AFO_SOURCE_DIR) + "/scenarios/paper_fig12_reversal_3.toml";
   double seconds = argc > 2 ? std::atof(argv[2]) : afo::host::load_scenario(scenario).duration;
   const std::string dir = std::filesystem::temp_directory_path().string() + "/afo_pil_bench_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
@@ -102,6 +105,7 @@ int main(int argc, char** argv) {
     const std::string& w = frames[k].second;
     std::printf("    %6ld  %s\n", frames[k].first, w.substr(w.rfind('/') + 1).c_str());
   }
-  std::filesystem::remove_all(dir);
+  if (std::getenv("AFO_PIL_KEEP")) std::printf("  recording kept in %s (AFO_PIL_KEEP)\n", dir.c_str());
+  else std::filesystem::remove_all(dir);
   return 0;
 }

@@ -1,7 +1,8 @@
 // Processor-in-the-loop: a sensorless closed-loop run of scenarios/default.toml is recorded ISR by
-// ISR (inputs and outputs), replayed by the host build of the PIL replay (must be bit-identical
-// to the closed loop), and by the Cortex-M4F image under QEMU (compared with the host replay;
-// skipped with the reason when the cross toolchain or QEMU is missing).
+// ISR (inputs and outputs), replayed by the host build of the PIL replay and by the Cortex-M4F
+// image under QEMU; both must be bit-identical to the closed loop, for the float and the Q24
+// build, here and on 3.5 s of paper_fig12_reversal_3 (skipped with the reason when the cross
+// toolchain or QEMU is missing).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -89,50 +90,60 @@ TEST_F(Pil, CortexM4ReplayUnderQemuMatchesTheHostBuild) {
   ASSERT_EQ(m4.outputs.size(), host.outputs.size());
   ASSERT_TRUE(m4.has_trailer);
 
-  // Bit-identical prefix, then how the first difference looks and how it grows.
+  // Bit-identical throughout: the firmware's float math is +, -, *, /, sqrt (correctly rounded in
+  // IEEE single precision on both machines, no contraction: toolchain/arm-none-eabi-gcc.cmake) and
+  // its own sin/cos (numeric/scalar.h), no libm. With newlib's sinf/cosf the two builds parted at
+  // the first ISR with a moving field angle and, the replay being open loop, never met again.
   const size_t n = host.outputs.size();
   size_t identical = 0, first = n;
   for (size_t k = 0; k < n; ++k) {
     if (afo::host::comparable_words(host.outputs[k]) == afo::host::comparable_words(m4.outputs[k])) ++identical;
     else if (first == n) first = k;
   }
-  // First ISR where libm sees a non-trivial argument: the field angle has moved.
-  size_t angle_moves = n;
-  for (size_t k = 0; k < n && angle_moves == n; ++k)
-    if (host.outputs[k].state[0] != 0.0f) angle_moves = k;
-  std::printf("Cortex-M4F (QEMU) vs host: %zu of %zu ISRs bit-identical; identical prefix %zu ISRs; the field angle "
-              "first moves at ISR %zu\n", identical, n, first, angle_moves);
+  std::printf("Cortex-M4F (QEMU) vs host, float build: %zu of %zu ISRs bit-identical\n", identical, n);
   RecordProperty("bit_identical_isrs", std::to_string(identical));
-  RecordProperty("identical_prefix", std::to_string(first));
-  if (first == n) return;  // bit-identical throughout
+  EXPECT_EQ(first, n) << "first differing ISR " << first;
+  if (first < n)
+    for (int j = 0; j < afo::pil::kStateFloats; ++j)
+      if (host.outputs[first].state[j] != m4.outputs[first].state[j])
+        std::printf("  at ISR %zu: %s %.9g (host) vs %.9g (M4)\n", first, afo::pil::state_name(j),
+                    host.outputs[first].state[j], m4.outputs[first].state[j]);
+}
 
-  // Float build: newlib's single-precision sinf/cosf (fdlibm-derived, __OBSOLETE_MATH on an FPU
-  // without double) and glibc's (double-evaluated) differ in the last bit for some arguments, so
-  // bit identity ends where the angle starts to move. The difference at that ISR is a few ulp;
-  // the replay is open loop (recorded currents do not answer the replayed voltages), so it then
-  // grows through the angle integrator and the observer and later records are not comparable.
-  EXPECT_GE(first, angle_moves) << "a difference before any libm call with a non-trivial argument";
-  const auto& a = host.outputs[first];
-  const auto& b = m4.outputs[first];
-  EXPECT_TRUE(a.state_id == b.state_id && a.fault == b.fault && a.pwm.enable == b.pwm.enable);
-  for (int j = 0; j < 3; ++j) EXPECT_LE(std::abs(int(a.pwm.compare[j]) - int(b.pwm.compare[j])), 1);
-  for (int j = 0; j < afo::pil::kStateFloats; ++j) {
-    const float d = std::fabs(a.state[j] - b.state[j]);
-    EXPECT_LE(d, 1e-6f) << afo::pil::state_name(j) << " at the first differing ISR " << first;
-    if (d > 0.0f) std::printf("  at ISR %zu: %s %.9g (host) vs %.9g (M4)\n", first, afo::pil::state_name(j), a.state[j], b.state[j]);
+// The same on a paper scenario with everything the default run leaves out: the switching
+// inverter's dead-time compensation, stator-resistance adaptation (on from 0.5 s) and a speed
+// reversal through zero (at 3 s), for both builds.
+TEST(PilPaperScenario, CortexM4ReplaysOfFig12AreBitIdentical) {
+  const std::string qemu = AFO_QEMU_ARM;
+  if (qemu.empty()) GTEST_SKIP() << "qemu-system-arm not found at configure time";
+  const std::string scenario = std::string(AFO_SOURCE_DIR) + "/scenarios/paper_fig12_reversal_3.toml";
+  const std::string dir = (std::filesystem::temp_directory_path() / ("afo_pil_fig12_" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  struct Build { const char* name; std::string elf; bool fixed; };
+  const Build builds[] = {{"float", AFO_PIL_M4_ELF, false}, {"Q24", AFO_PIL_M4_FIXED_ELF, true}};
+  for (const Build& b : builds) {
+    if (b.elf.empty() || !std::filesystem::exists(b.elf)) GTEST_SKIP() << "Cortex-M4F image not built: " << b.elf;
+    const double seconds = 3.5;
+    const IsrRecording rec = b.fixed ? afo::pil_test::record_scenario<afo::host::FixedHilSimulation>(scenario, seconds)
+                                     : afo::pil_test::record_scenario(scenario, seconds);
+    const auto running = std::count_if(rec.outputs.begin(), rec.outputs.end(),
+                                         [](const afo::pil::IsrOutput& o) { return o.state_id == afo::fw::kStateRunning; });
+    ASSERT_GT(running, 25000) << b.name << ": the recording must reach the reversal running";
+    ASSERT_EQ(rec.outputs.back().fault, 0) << b.name;
+    const std::string in = dir + "/in_" + b.name + ".bin", out = dir + "/out_" + b.name + ".bin";
+    afo::host::write_recording(in, rec);
+    ASSERT_EQ(afo::pil_test::run_command(afo::pil_test::qemu_command(qemu, b.elf, in, out)), 0) << b.name;
+    const ReplayOutputs m4 = afo::host::read_outputs(out);
+    ASSERT_EQ(m4.outputs.size(), rec.outputs.size()) << b.name;
+    size_t differ = 0, first = rec.outputs.size();
+    for (size_t k = 0; k < rec.outputs.size(); ++k)
+      if (afo::host::comparable_words(m4.outputs[k]) != afo::host::comparable_words(rec.outputs[k]))
+        if (differ++ == 0) first = k;
+    std::printf("Cortex-M4F (QEMU) vs host closed loop, fig12 %.1f s, %s build: %zu of %zu ISRs differ\n", seconds, b.name,
+                differ, rec.outputs.size());
+    EXPECT_EQ(differ, 0u) << b.name << ": first differing ISR " << first;
   }
-  for (size_t lo = first; lo < n; lo += 1000) {
-    float d_theta = 0.0f, d_speed = 0.0f;
-    int d_cmp = 0;
-    for (size_t k = lo; k < std::min(n, lo + 1000); ++k) {
-      d_theta = std::max(d_theta, std::fabs(host.outputs[k].state[0] - m4.outputs[k].state[0]));
-      d_speed = std::max(d_speed, std::fabs(host.outputs[k].state[3] - m4.outputs[k].state[3]));
-      for (int j = 0; j < 3; ++j)
-        d_cmp = std::max(d_cmp, std::abs(int(host.outputs[k].pwm.compare[j]) - int(m4.outputs[k].pwm.compare[j])));
-    }
-    std::printf("  ISRs %zu..%zu: max |d theta_e| %.2g rad, |d speed_hat| %.2g pu, |d compare| %d counts\n", lo,
-                std::min(n, lo + 1000) - 1, d_theta, d_speed, d_cmp);
-  }
+  std::filesystem::remove_all(dir);
 }
 
 // The ISR deadline on target (firmware/isr.h): the image's HAL clock is the board's CMSDK APB

@@ -81,7 +81,13 @@ struct ObserverState {
   EstimatorFault fault;
   T innovation_ratio_sq;   // filtered |i - i_hat|^2 / |i|^2
   int32_t divergence_count;
-  ObserverState() : fault(kEstimatorOk), innovation_ratio_sq(T(0.0f)), divergence_count(0) {}
+  // Cache: the gain plan for Rs_hat = gain_plan_rs (derived data, rebuilt when Rs_hat moves).
+  ObserverGainPlan<T> gain_plan;
+  T gain_plan_rs;
+  bool gain_plan_valid;
+  ObserverState()
+      : fault(kEstimatorOk), innovation_ratio_sq(T(0.0f)), divergence_count(0), gain_plan(), gain_plan_rs(T(0.0f)),
+        gain_plan_valid(false) {}
 };
 
 template <typename T>
@@ -101,12 +107,12 @@ struct ObserverMatrix {
   ObserverGain<T> gain;
 };
 
-// F = A_hat(omega_hat, Rs_hat) + [k_c; k_f] C, per step; speed in pu electrical, rs in pu.
+// F = A_hat(omega_hat, Rs_hat) + [k_c; k_f] C, per step; speed in pu electrical, rs in pu, with
+// the gain plan made for that rs.
 template <typename T>
-inline ObserverMatrix<T> observer_matrix(const ObserverParams<T>& p, T speed, T rs) {
+inline ObserverMatrix<T> observer_matrix(const ObserverParams<T>& p, const ObserverGainPlan<T>& plan, T speed, T rs) {
   const ObserverModel<T>& m = p.model;
   const T w = speed * m.speed_to_step;  // electrical angle per step
-  const ObserverGainPlan<T> plan = plan_observer_gain(m, rs, p.gain_design, p.pole_factor, p.slip_margin_step);
   ObserverMatrix<T> f;
   f.gain = observer_gain(plan, w);
   const T a1 = -(rs * m.rs_to_gamma + m.r_r);
@@ -115,6 +121,10 @@ inline ObserverMatrix<T> observer_matrix(const ObserverParams<T>& p, T speed, T 
   f.f21 = num::Complex<T>(m.a4, T(0.0f)) + f.gain.flux_row;
   f.f22 = num::Complex<T>(m.a5, w);
   return f;
+}
+template <typename T>
+inline ObserverMatrix<T> observer_matrix(const ObserverParams<T>& p, T speed, T rs) {
+  return observer_matrix(p, plan_observer_gain(p.model, rs, p.gain_design, p.pole_factor, p.slip_margin_step), speed, rs);
 }
 template <typename T>
 inline void apply(const ObserverMatrix<T>& f, const num::Complex<T>& x1, const num::Complex<T>& x2,
@@ -174,18 +184,28 @@ inline void observer_step(const ObserverParams<T>& p, ObserverState<T>& s, const
     return;
   }
   const T speed_change = s.speed.estimate - speed_before;
+
+  // Observer matrix, eq. (4) with the gain of eq. (10) and flux rows, at the new speed estimate
+  // and the Rs estimate before this step's Rs update: the Rs law needs its error directions at
+  // the estimates the innovation belongs to, and the prediction below uses the same matrix, so
+  // an Rs update enters the prediction one step later. Rs moves by about 1e-6 of itself per step
+  // (its adaptation is several times slower than the speed's), and building the matrix once
+  // saves a full gain design per ISR on target.
+  // The gain plan depends on Rs_hat only: re-planned when Rs_hat has moved (every step while Rs
+  // adapts, never while it is frozen).
+  if (!s.gain_plan_valid || !(s.gain_plan_rs == s.rs.estimate)) {
+    s.gain_plan = plan_observer_gain(m, s.rs.estimate, p.gain_design, p.pole_factor, p.slip_margin_step);
+    s.gain_plan_rs = s.rs.estimate;
+    s.gain_plan_valid = true;
+  }
+  const detail::ObserverMatrix<T> f = detail::observer_matrix(p, s.gain_plan, s.speed.estimate, s.rs.estimate);
   if (in.adapt_rs && p.rs.law == kRsLawDecoupled) {
-    // Error directions at the estimates of this step (the matrix of the last prediction).
-    const detail::ObserverMatrix<T> f0 = detail::observer_matrix(p, s.speed.estimate, s.rs.estimate);
     rs_adaptation_step(p.rs, s.rs, s.error, s.i_hat, true, in.torque_current, in.stator_frequency,
-                       detail::rs_error_directions(p, f0, s, in.stator_frequency), speed_change);
+                       detail::rs_error_directions(p, f, s, in.stator_frequency), speed_change);
   } else {
     rs_adaptation_step(p.rs, s.rs, s.error, s.i_hat, in.adapt_rs, in.torque_current, in.stator_frequency,
                        RsErrorDirections<T>(), speed_change);
   }
-
-  // Observer matrix at the new estimates, eq. (4) with the gain of eq. (10) and flux rows.
-  const detail::ObserverMatrix<T> f = detail::observer_matrix(p, s.speed.estimate, s.rs.estimate);
   const ObserverGain<T> gain = f.gain;
   // The model part alone (A_hat): the series below propagates it exactly for the held voltage.
   detail::ObserverMatrix<T> a = f;
@@ -219,8 +239,11 @@ inline void observer_step(const ObserverParams<T>& p, ObserverState<T>& s, const
   }
 
   // Guards: a diverging or corrupted estimator stops here and reports why.
-  if (!detail::finite(i_next) || !detail::finite(lam_next) || !num::is_finite(s.speed.estimate) ||
-      !num::is_finite(s.rs.estimate)) {
+  // One finiteness test on the sum: a NaN or an infinity in any term makes the sum non-finite
+  // (inf - inf is NaN), and a finite sum of finite terms can only overflow when a term is already
+  // near 1e38, which is a diverged estimate too.
+  const T sum = i_next.re + i_next.im + lam_next.re + lam_next.im + s.speed.estimate + s.rs.estimate;
+  if (!num::is_finite(sum)) {
     s.fault = kEstimatorNonFinite;
     return;
   }

@@ -77,30 +77,43 @@ ObserverGainPlan<T> plan_observer_gain(const ObserverModel<T>& m, T rs_pu, Obser
   const T one = T(1.0f);
   g.design = design;
   g.inv_n = m.inv_n;
+  g.tr_over_h_128 = m.tr_over_h_128;
+  g.slip_margin = slip_margin_step;
+  g.a_tr = -m.a5;
+  g.d = zero;
+  g.inv_rho = zero;
+  g.alpha_i = zero;
   const T gamma = rs_pu * m.rs_to_gamma;
   const T a1 = -(gamma + m.r_r);
-  const T km1 = design == kGainZero ? zero : k - one;
-  g.k1 = km1 * (a1 + m.a5);
-  g.h1 = (k * k - one) * m.a4 + km1 * (k * a1 - m.a5) * g.inv_n;
-  if (design == kGainZero) g.h1 = zero;
-  g.k2_per_w = km1;
-  g.h2_per_w = -km1 * g.inv_n;
-  const T d = g.k1 + m.n * g.h1 - gamma;
-  const T c = gamma - g.k1 + m.inv_sigma_tr;
-  g.d = d;
-  g.tr_over_h_128 = m.tr_over_h_128;
-  g.inv_rho = d < zero ? num::div(c, -d) : zero;
-  g.slip_margin = slip_margin_step;
-  g.alpha_i = zero;
-  g.a_tr = -m.a5;
-  if (design == kGainPublished) {
-    g.alpha_i = -k * a1;
-    g.k1 = g.a_tr - a1 - g.alpha_i;                      // K1 + b
-    g.h1 = (g.alpha_i - g.a_tr) * g.inv_n - m.a4;        // H1 - (b - alpha_i Re k_o)/n
-    g.k2_per_w = -one;
-    g.h2_per_w = g.inv_n;                                // H2 = (w_r - alpha_i Im k_o)/n
-    g.d = zero;
-    g.inv_rho = zero;
+  // Only the selected design's terms are computed: the ISR re-plans whenever Rs_hat moves.
+  switch (design) {
+    case kGainZero:
+      g.k1 = zero;
+      g.h1 = zero;
+      g.k2_per_w = zero;
+      g.h2_per_w = zero;
+      break;
+    case kGainPublished:
+      g.alpha_i = -k * a1;
+      g.k1 = g.a_tr - a1 - g.alpha_i;                      // K1 + b
+      g.h1 = (g.alpha_i - g.a_tr) * g.inv_n - m.a4;        // H1 - (b - alpha_i Re k_o)/n
+      g.k2_per_w = -one;
+      g.h2_per_w = g.inv_n;                                // H2 = (w_r - alpha_i Im k_o)/n
+      break;
+    default: {  // pole placement, and the stabilised design built on it
+      const T km1 = k - one;
+      g.k1 = km1 * (a1 + m.a5);
+      g.h1 = (k * k - one) * m.a4 + km1 * (k * a1 - m.a5) * g.inv_n;
+      g.k2_per_w = km1;
+      g.h2_per_w = -km1 * g.inv_n;
+      if (design == kGainStabilised) {
+        const T d = g.k1 + m.n * g.h1 - gamma;
+        const T c = gamma - g.k1 + m.inv_sigma_tr;
+        g.d = d;
+        g.inv_rho = d < zero ? num::div(c, -d) : zero;
+      }
+      break;
+    }
   }
   return g;
 }

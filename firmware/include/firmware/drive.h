@@ -356,8 +356,10 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
   s.v_mag = num::sqrt(num::norm2(s.v_dq));
 
   // The voltage computed now is applied over [k+1, k+2]: rotate it to that interval's middle.
-  const T advance = T(1.5f) * s.omega_e * p.speed_to_angle;
-  const num::Complex<T> unit_v = num::unit_vector(num::wrap_pi(s.theta_e + advance));
+  // |advance| stays below 0.1 rad on the paper's motor at 10 kHz (overspeed limit plus slip);
+  // the clamp keeps it inside unit_vector_small's range for any motor and PWM frequency.
+  const T advance = num::clamp(T(1.5f) * s.omega_e * p.speed_to_angle, T(-0.2f), T(0.2f));
+  const num::Complex<T> unit_v = unit * num::unit_vector_small(advance);
   const ctl::ModulatorOutput<T> mod =
       ctl::modulate(p.modulator, ctl::inverse_park(s.v_dq, unit_v), ctl::inverse_park(s.i_ref, unit_v), s.vdc);
   for (int k = 0; k < 3; ++k) s.duty[k] = mod.duty[k];

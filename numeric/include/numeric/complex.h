@@ -69,7 +69,20 @@ inline T dot(const Complex<T>& a, const Complex<T>& b) {
 // Unit vector e^{j theta}.
 template <typename T>
 inline Complex<T> unit_vector(T theta) {
-  return Complex<T>(num::cos(theta), num::sin(theta));
+  Complex<T> u;
+  num::sin_cos(theta, u.im, u.re);
+  return u;
+}
+
+// e^{j a} for a small angle, |a| <= 0.2 rad, by its Taylor series to a^4 / a^5 (error below
+// 1e-7 at |a| = 0.2): the per-period advances of the ISR (|omega_e| h times a few periods), where a
+// full sin/cos with its range reduction costs four times as much.
+template <typename T>
+inline Complex<T> unit_vector_small(T a) {
+  const T a2 = a * a;
+  const T c = T(1.0f) - a2 * (T(0.5f) - a2 * T(0.0416666667f));
+  const T s = a * (T(1.0f) - a2 * (T(0.166666667f) - a2 * T(0.00833333333f)));
+  return Complex<T>(c, s);
 }
 
 }  // namespace num

@@ -266,6 +266,13 @@ inline Fixed<Q> cos(Fixed<Q> theta) {
   return Fixed<Q>::from_raw(fixed_detail::round_shift(c, 30 - Q));
 }
 template <int Q>
+inline void sin_cos(Fixed<Q> theta, Fixed<Q>& sin_out, Fixed<Q>& cos_out) {
+  int32_t s, c;
+  fixed_detail::sin_cos_q30(fixed_detail::turns<Q>(theta.raw()), s, c);
+  sin_out = Fixed<Q>::from_raw(fixed_detail::round_shift(s, 30 - Q));
+  cos_out = Fixed<Q>::from_raw(fixed_detail::round_shift(c, 30 - Q));
+}
+template <int Q>
 inline Fixed<Q> atan2(Fixed<Q> y, Fixed<Q> x) {
   (void)sizeof(char[Q <= 29 ? 1 : -1]);  // pi must be representable
   const uint32_t ax = fixed_detail::magnitude(x.raw());

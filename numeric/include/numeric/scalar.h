@@ -12,11 +12,58 @@
 namespace afo {
 namespace num {
 
+// sqrtf and fabsf are C99, not C++03: in a strict C++03 build GCC does not know them as builtins
+// and calls newlib's sqrtf (errno handling, about 25 instructions) instead of emitting VSQRT. The
+// builtins give the same correctly rounded results as the library functions.
+#if defined(__GNUC__) && !defined(__TI_COMPILER_VERSION__)
+inline float sqrt(float x) { return __builtin_sqrtf(x); }
+inline float abs(float x) { return __builtin_fabsf(x); }
+#else
 inline float sqrt(float x) { return ::sqrtf(x); }
-inline float sin(float x) { return ::sinf(x); }
-inline float cos(float x) { return ::cosf(x); }
+inline float abs(float x) { return ::fabsf(x); }
+#endif
+
+// sin and cos of one angle [rad], together: the ISR needs both for every rotation.
+// Our own polynomial, not libm's sinf/cosf, for two reasons:
+//  - every target computes the same bits: the float build on the Cortex-M4F (newlib) and on the
+//    PC (glibc) is then bit-identical, so the processor-in-the-loop replay can be compared number
+//    for number (tests/pil); with libm it left the recorded trajectory after a few thousand ISRs;
+//  - it costs a fraction of two libm calls (one range reduction, no argument checks).
+// Method: nearest quadrant k = round(theta 2/pi), r = theta - k pi/2 by a two-part (Cody-Waite)
+// pi/2, so r is exact to about 1e-9 rad for |theta| up to a few turns; then Cephes' single
+// precision minimax polynomials on |r| <= pi/4 (sin: degree 7 odd, cos: degree 8 even). Error
+// below 1.2e-7 for |theta| <= 64 rad (tests/numeric/test_sin_cos.cpp). The ISR's angles are
+// wrapped to [-pi, pi); a non-finite or huge angle (|theta| >= 1e6) gives sin 0, cos 1 instead
+// of an undefined float-to-integer conversion.
+inline void sin_cos(float theta, float& s, float& c) {
+  if (!(theta < 1.0e6f && theta > -1.0e6f)) theta = 0.0f;
+  const float two_over_pi = 0.636619772f;
+  const int32_t k = static_cast<int32_t>(theta * two_over_pi + (theta < 0.0f ? -0.5f : 0.5f));
+  const float kf = static_cast<float>(k);
+  const float pi_2_hi = 1.5703125f;               // 8 significant bits: kf * pi_2_hi is exact
+  const float pi_2_lo = 4.83826794897e-4f;        // pi/2 - pi_2_hi
+  const float r = (theta - kf * pi_2_hi) - kf * pi_2_lo;
+  const float z = r * r;
+  const float sin_r = r + r * z * (-1.6666654611e-1f + z * (8.3321608736e-3f + z * -1.9515295891e-4f));
+  const float cos_r = 1.0f - 0.5f * z + z * z * (4.166664568298827e-2f + z * (-1.388731625493765e-3f + z * 2.443315711809948e-5f));
+  switch (k & 3) {
+    case 0: s = sin_r; c = cos_r; break;
+    case 1: s = cos_r; c = -sin_r; break;
+    case 2: s = -sin_r; c = -cos_r; break;
+    default: s = -cos_r; c = sin_r; break;
+  }
+}
+inline float sin(float x) {
+  float s, c;
+  sin_cos(x, s, c);
+  return s;
+}
+inline float cos(float x) {
+  float s, c;
+  sin_cos(x, s, c);
+  return c;
+}
 inline float atan2(float y, float x) { return ::atan2f(y, x); }
-inline float abs(float x) { return x < 0.0f ? -x : x; }
 inline float to_float(float x) { return x; }
 
 // step * n for an integer n (ADC codes): exact in fixed point (an integer multiply of the raw

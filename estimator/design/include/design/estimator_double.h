@@ -13,6 +13,11 @@ namespace num {
 inline double sqrt(double x) { return std::sqrt(x); }
 inline double sin(double x) { return std::sin(x); }
 inline double cos(double x) { return std::cos(x); }
+inline void sin_cos(double x, double& s, double& c) {
+  s = std::sin(x);
+  c = std::cos(x);
+}
+inline double times_int(double step, int32_t n) { return step * static_cast<double>(n); }
 inline double atan2(double y, double x) { return std::atan2(y, x); }
 inline double abs(double x) { return x < 0.0 ? -x : x; }
 inline double div(double a, double b) { return a / b; }
