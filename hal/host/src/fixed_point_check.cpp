@@ -25,7 +25,7 @@ std::string number(double v) {
 
 std::string FixedPointIssue::reason() const {
   std::string r = quantity + " = " + number(value);
-  char lim[96];
+  char lim[160];
   if (overflow) {
     std::snprintf(lim, sizeof lim, " does not fit the fixed-point firmware (%s group, Q%d: |x| < %g)",
                   q == 24 ? "control" : "estimator", q, std::ldexp(1.0, 31 - q));
