@@ -31,8 +31,9 @@ std::string path(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + 
 
 
 // Scenarios whose must-show figures are not met yet (measured figures in docs/results.md).
-const std::set<std::string> kKnownShortfalls = {"paper_fig11_zero_speed_rs_mismatch",
-                                                "paper_fig11_zero_speed_rs_mismatch_ideal"};
+// Empty since the low-speed speed-loop bandwidth made Fig. 11 meet its column; kept so that a
+// future shortfall is reported as one, with its figure, rather than hidden.
+const std::set<std::string> kKnownShortfalls = {};
 
 struct Case {
   std::string base;

@@ -27,6 +27,7 @@
 #include "hal_host/hil_simulation.h"
 #include "hal_host/scenario.h"
 #include "hal_host/trace.h"
+#include "hal_host/trace_stats.h"
 
 using namespace afo::host;
 using afo::cfg::ConfigError;
@@ -111,7 +112,15 @@ TEST(Replay, FollowsMeasuredSpeedOnRecordedTrace) {
               s.max_abs_err, s.mean_abs_err, r.speed_adaptation_start);
   EXPECT_GT(s.samples, 29000u);
   EXPECT_LT(s.mean_abs_err, 0.1);
-  EXPECT_LT(s.max_abs_err, 1.0);  // the 3 -> -3 rad/s reversal at t = 3 s is inside the window
+  // The 3 -> -3 rad/s reversal at t = 3 s is inside the window, and the estimator lags the
+  // rotor through it by about 1.2 rad/s (10 ms mean) in the closed loop too: the replay cannot be
+  // better than the estimator it runs, so its largest error is held to the closed loop's own plus
+  // 0.1 rad/s (same statistic on the trace's omega_hat).
+  const double closed_loop = window_stat(smooth_trace(rec.trace, 0.01), 1.0, rec.trace.col("t").back(),
+                                         WindowExpr::abs_err_hat, WindowOp::max);
+  std::printf("closed-loop estimate vs omega_m over the same window: max %.4g rad/s\n", closed_loop);
+  EXPECT_LT(closed_loop, 1.5);
+  EXPECT_LT(s.max_abs_err, closed_loop + 0.1);
 }
 
 // The replay is the firmware's estimator (same headers, same make_drive_params, float) on the

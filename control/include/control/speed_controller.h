@@ -9,11 +9,35 @@
 namespace afo {
 namespace ctl {
 
+//
+// Low-speed schedule: below low_speed_limit the gains are those of a faster double pole
+// (pi_low_speed), blended linearly into `pi` over low_speed_blend. The sensorless drive needs the
+// faster loop near zero speed: there an observer Rs error leaves a non-zero current error at
+// equilibrium, the observer gain's speed dependence feeds it back, and with a slow speed loop the
+// equilibrium becomes unstable from a few per cent of Rs error (docs/results.md, Fig. 11). At high
+// speed in field weakening the fast loop asks for torque steps the voltage margin cannot give, so
+// the design bandwidth is kept there. The integral is held in torque units (pi_controller.h), so
+// changing the gains moves no output.
 template <typename T>
 struct SpeedControllerParams {
-  PiGains<T> pi;      // per unit, ki_step includes the speed-loop period
-  T max_accel_step;   // reference slew limit per speed-loop step [pu speed], 0 = none
+  PiGains<T> pi;            // per unit, ki_step includes the speed-loop period
+  PiGains<T> pi_low_speed;  // the same at low speed
+  bool scheduled;           // pi_low_speed in use
+  T low_speed_limit;        // [pu mechanical speed]
+  T low_speed_blend;        // [pu mechanical speed], > 0
+  T max_accel_step;         // reference slew limit per speed-loop step [pu speed], 0 = none
 };
+
+// The gains at speed magnitude x [pu]: pi_low_speed up to low_speed_limit, pi beyond the blend.
+template <typename T>
+inline PiGains<T> speed_gains(const SpeedControllerParams<T>& p, T x) {
+  if (!p.scheduled) return p.pi;
+  const T w = num::clamp(num::div(x - p.low_speed_limit, p.low_speed_blend), T(0.0f), T(1.0f));
+  PiGains<T> g;
+  g.kp = p.pi_low_speed.kp + w * (p.pi.kp - p.pi_low_speed.kp);
+  g.ki_step = p.pi_low_speed.ki_step + w * (p.pi.ki_step - p.pi_low_speed.ki_step);
+  return g;
+}
 
 template <typename T>
 struct SpeedControllerState {
@@ -33,7 +57,8 @@ inline T speed_control(const SpeedControllerParams<T>& p, SpeedControllerState<T
     s.speed_ref_limited = speed_ref;
   }
   bool saturated = false;
-  return pi_step(p.pi, s.pi, s.speed_ref_limited - speed, torque_lo, torque_hi, saturated);
+  const PiGains<T> g = speed_gains(p, num::max_of(num::abs(s.speed_ref_limited), num::abs(speed)));
+  return pi_step(g, s.pi, s.speed_ref_limited - speed, torque_lo, torque_hi, saturated);
 }
 
 }  // namespace ctl

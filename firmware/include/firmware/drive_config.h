@@ -60,6 +60,13 @@ struct ControlDesign {
   float fw_design_torque;    // [N m] torque at which the field-weakening speed is designed
   float current_balance_time;// [s] time constant of the current sensors' gain-mismatch estimate
                              // (control/current_balance.h), 0 = off
+  // Speed-loop bandwidth at low speed (docs/equations.md, "Speed loop"): alpha_s becomes
+  // speed_bandwidth_low_speed for |omega| <= low_speed_limit and blends linearly to
+  // speed_bandwidth over the next low_speed_blend (|omega| = the larger of the reference and the
+  // feedback, mechanical). 0 = speed_bandwidth everywhere.
+  float speed_bandwidth_low_speed; // [rad/s]
+  float low_speed_limit;     // [rad/s mech]
+  float low_speed_blend;     // [rad/s mech], > 0
 };
 
 struct EstimatorDesign {

@@ -129,6 +129,15 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   const float a_s = c.control.speed_bandwidth;
   p.speed.pi.kp = T(2.0f * a_s * m.inertia * b.mech_speed / b.torque);
   p.speed.pi.ki_step = T(a_s * a_s * m.inertia * b.mech_speed / b.torque * h_speed);
+  const float a_low = c.control.speed_bandwidth_low_speed;
+  p.speed.scheduled = a_low > 0.0f && c.control.low_speed_blend > 0.0f;
+  p.speed.pi_low_speed = p.speed.pi;
+  if (p.speed.scheduled) {
+    p.speed.pi_low_speed.kp = T(2.0f * a_low * m.inertia * b.mech_speed / b.torque);
+    p.speed.pi_low_speed.ki_step = T(a_low * a_low * m.inertia * b.mech_speed / b.torque * h_speed);
+  }
+  p.speed.low_speed_limit = T(c.control.low_speed_limit / b.mech_speed);
+  p.speed.low_speed_blend = T(num::max_of(c.control.low_speed_blend, 1.0e-3f) / b.mech_speed);
   p.speed.max_accel_step = T(c.control.max_accel * h_speed / b.mech_speed);
 
   p.flux_model.decay = T(1.0f - expf(-h / t_r));

@@ -110,6 +110,11 @@ std::vector<FixedPointIssue> fixed_point_quantities(const afo::fw::DriveConfig& 
   add("leakage reactance omega_b L_sigma / Z_b (pu)", p.current.x_sigma, {i_fs, ls});
   add("speed PI kp (pu)", p.speed.pi.kp, {bw_s, M("mechanics", "inertia"), i_fs});
   add("speed PI ki h (pu)", p.speed.pi.ki_step, {bw_s, pwm, M("mechanics", "inertia")});
+  const ConfigKey bw_sl = S("control", "speed_bandwidth_low_speed");
+  add("low-speed speed PI kp (pu)", p.speed.pi_low_speed.kp, {bw_sl, M("mechanics", "inertia"), i_fs});
+  add("low-speed speed PI ki h (pu)", p.speed.pi_low_speed.ki_step, {bw_sl, pwm, M("mechanics", "inertia")});
+  add("low-speed limit (pu)", p.speed.low_speed_limit, {S("control", "low_speed_limit"), f_rated});
+  add("low-speed blend (pu)", p.speed.low_speed_blend, {S("control", "low_speed_blend"), f_rated});
   add("speed-reference slew per step (pu)", p.speed.max_accel_step, {S("control", "max_accel"), pwm});
   add("rotor-flux model decay (1 - exp(-h / T_r))", p.flux_model.decay, {pwm, rr});
   add("Lm in pu", p.flux_model.lm_pu, {i_fs, lm});

@@ -224,9 +224,22 @@ afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& m, const 
   // Current-sensor gain mismatch learnt from i_a + i_b + i_c = 0 (control/current_balance.h):
   // 0.5 s, slow against the current loop and the estimator, a few electrical periods at 1 Hz.
   c.control.current_balance_time = 0.5f;
+  // A faster speed loop near zero speed keeps the sensorless equilibrium stable under an observer
+  // Rs error (docs/equations.md, "Speed loop"), blended to the design bandwidth between 20 and 40
+  // rad/s mechanical. 5 / T_r: 121 rad/s on the paper's motor, inside the window (about 100..180
+  // rad/s) where tools/analysis/fig11_equilibria.py finds its +20 % Rs equilibrium stable; 41
+  // rad/s on motors/generic_2p2kw.toml, whose realistic estimate is noisier (60 rad/s lost
+  // control in its Fig. 12 profile). A rule fitted on two motors, not a derivation.
+  c.control.speed_bandwidth_low_speed = static_cast<float>(5.0 / m.t_r());
+  c.control.low_speed_limit = 20.0f;
+  c.control.low_speed_blend = 20.0f;
 
   // Estimator (docs/equations.md).
-  c.estimator.gain_design = 3;  // published (docs/equations.md 7.4)
+  // Stabilised (docs/equations.md 7.3) with the low-speed speed-loop bandwidth above: that pair
+  // holds Fig. 11's zero-speed equilibrium under a 20 % Rs error and keeps the regenerating band
+  // within 2 rad/s electrical (docs/results.md, docs/sweep.md). The published gain (7.4) has no
+  // such equilibrium at +20 % Rs.
+  c.estimator.gain_design = 2;
   c.estimator.pole_factor = 1.0f;
   c.estimator.slip_margin = 1.2f;
   c.estimator.order = 3;
@@ -437,6 +450,10 @@ Scenario load_scenario(const std::string& path) {
       ctl.current_bandwidth = static_cast<float>(t->in_range("current_bandwidth", 1.0, limit, "rad/s"));
     }
     if (t->has("speed_bandwidth")) ctl.speed_bandwidth = static_cast<float>(t->positive("speed_bandwidth", "rad/s"));
+    if (t->has("speed_bandwidth_low_speed"))
+      ctl.speed_bandwidth_low_speed = static_cast<float>(t->non_negative("speed_bandwidth_low_speed", "rad/s"));
+    if (t->has("low_speed_limit")) ctl.low_speed_limit = static_cast<float>(t->non_negative("low_speed_limit", "rad/s"));
+    if (t->has("low_speed_blend")) ctl.low_speed_blend = static_cast<float>(t->positive("low_speed_blend", "rad/s"));
     if (t->has("torque_limit")) ctl.torque_limit = static_cast<float>(t->positive("torque_limit", "N m"));
     if (t->has("max_accel")) ctl.max_accel = static_cast<float>(t->non_negative("max_accel", "rad/s^2"));
     if (t->has("magnetise_time")) {
@@ -457,7 +474,7 @@ Scenario load_scenario(const std::string& path) {
   }
   if (auto t = root.optional_table("estimator")) {
     auto& est = s.drive.estimator;
-    std::string design = t->string_or("gain_design", "published");  // the product default
+    std::string design = t->string_or("gain_design", "stabilised");  // the product default
     if (design == "zero") est.gain_design = 0;
     else if (design == "pole_placement") est.gain_design = 1;
     else if (design == "stabilised") est.gain_design = 2;
@@ -493,11 +510,11 @@ Scenario load_scenario(const std::string& path) {
       TomlReader g(gf);
       TableView gr = g.root();
       TableView obs = gr.table("observer");
-      const std::string design = obs.string("gain");
-      if (design == "zero") est.gain_design = 0;
-      else if (design == "pole_placement") est.gain_design = 1;
-      else if (design == "stabilised") est.gain_design = 2;
-      else if (design == "published") est.gain_design = 3;
+      const std::string gain_name = obs.string("gain");
+      if (gain_name == "zero") est.gain_design = 0;
+      else if (gain_name == "pole_placement") est.gain_design = 1;
+      else if (gain_name == "stabilised") est.gain_design = 2;
+      else if (gain_name == "published") est.gain_design = 3;
       else obs.fail("gain", "must be one of zero, pole_placement, stabilised, published");
       est.pole_factor = static_cast<float>(obs.in_range("k", 1.0, 3.0, "-"));
       // The file gives the slip margin in rad/s electrical; the firmware holds it as a factor on

@@ -55,7 +55,10 @@ inline fw::DriveConfig paper_motor_drive_config(int16_t mode) {
       true,          // deadtime_compensation
       300.0f,        // encoder_bandwidth [rad/s]
       0.75f,         // fw_design_torque [N m] = 0.5 x rated
-      0.5f};         // current_balance_time [s]
+      0.5f,          // current_balance_time [s]
+      120.0f,        // speed_bandwidth_low_speed [rad/s]
+      20.0f,         // low_speed_limit [rad/s mech]
+      20.0f};        // low_speed_blend [rad/s mech]
   const fw::EstimatorDesign estimator = {
       2,             // gain_design: stabilised
       1.0f,          // pole_factor

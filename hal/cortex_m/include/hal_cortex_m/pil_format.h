@@ -30,7 +30,7 @@
 namespace afo {
 namespace pil {
 
-enum { kVersion = 1 };
+enum { kVersion = 2 };  // 2: ControlDesign's low-speed speed-loop bandwidth
 static const uint32_t kInputMagic = 0x4C495041u;   // "APIL"
 static const uint32_t kOutputMagic = 0x4F495041u;  // "APIO"
 static const uint32_t kTrailerMagic = 0x54495041u;  // "APIT"
@@ -101,6 +101,7 @@ inline void visit_config(V& v, fw::DriveConfig& c) {
   v(d.current_bandwidth); v(d.speed_bandwidth); v(d.speed_decimation); v(d.torque_limit); v(d.max_accel);
   v(d.magnetise_time); v(d.voltage_margin); v(d.deadtime_current_band); v(d.deadtime_compensation);
   v(d.encoder_bandwidth); v(d.fw_design_torque); v(d.current_balance_time);
+  v(d.speed_bandwidth_low_speed); v(d.low_speed_limit); v(d.low_speed_blend);
   fw::EstimatorDesign& e = c.estimator;
   v(e.gain_design); v(e.pole_factor); v(e.slip_margin); v(e.order); v(e.speed_kp); v(e.speed_ki); v(e.rs_kp);
   v(e.rs_ki); v(e.rs_min_rel); v(e.rs_max_rel); v(e.rs_enable_torque_current); v(e.rs_enable_stator_frequency);
