@@ -9,7 +9,8 @@ and mechanics of the motor (math.md section 3), the adaptive observer (eq. (4)) 
 stabilised gain (k = 1: k_c = 0, k_f = j H2, H2 = s T_r d omega_r_hat / n, d = -Rs_hat/L_sigma;
 s = +1 is the product design, docs/equations.md), the PI speed adaptation on
 eps_n = Im(conj(e) lam_hat)/|lam_hat|^2 (eqs. (5)-(7), kp 300, ki 30000) and the PI speed loop
-(double pole at -20 rad/s). Equilibria by Newton from a grid of starts, stability from the
+(double pole at -alpha_s: 20 rad/s, the design bandwidth, or the product's low-speed 5/T_r).
+The published gain (docs/equations.md 7.4) is available as design="published". Equilibria by Newton from a grid of starts, stability from the
 eigenvalues of the numerical Jacobian. No discretisation, no limits: a design aid, the closed-loop
 host simulation is the reference.
 
@@ -34,8 +35,25 @@ W_CURRENT = 1571.0
 BASE = dict(rs_hat=RS, kp=300.0, ki=30000.0, a_s=20.0, t_load=0.3, s=1.0, pole_factor=1.0)
 
 
+def published_gain(w_hat, p):
+    """(k_c, k_f) of the published design (docs/equations.md 7.4), continuous time."""
+    gamma = p["rs_hat"] / L_SIGMA
+    r_r = LM ** 2 / (LR * T_R * L_SIGMA)
+    a1, a4 = -(gamma + r_r), LM / T_R
+    alpha_i = p["pole_factor"] * (gamma + r_r)
+    b = (0.5 + 0.2 * abs(w_hat * T_R)) / T_R
+    k_o = b / (1 / T_R - 1j * w_hat)
+    k1 = 1 / T_R - a1 - alpha_i - b
+    h1 = (alpha_i * (1 - k_o.real) + b - 1 / T_R) / N - a4
+    h2 = (w_hat - alpha_i * k_o.imag) / N
+    return k1 - 1j * w_hat, h1 + 1j * h2
+
+
 def observer_gain(w_hat, p):
-    """(k_c, k_f) in continuous time: pole placement with factor k, then the stabilised H2."""
+    """(k_c, k_f) in continuous time: pole placement with factor k, then the stabilised H2
+    (or the published design with p["design"] = "published")."""
+    if p.get("design") == "published":
+        return published_gain(w_hat, p)
     k = p["pole_factor"]
     gamma = p["rs_hat"] / L_SIGMA
     a1 = -(gamma + LM ** 2 / (LR * T_R * L_SIGMA))
@@ -129,13 +147,41 @@ def mirror_solution(t_load=0.3):
           % (t_load, w_e, -slip, -d_rs, -100 * d_rs / RS))
 
 
+def slowest_near_zero(p):
+    """(max Re(eig), omega_m) of each equilibrium with a non-zero stator frequency (the DC
+    equilibrium at omega_e = 0, where the speed is unobservable, is left out)."""
+    rows = []
+    for x in equilibria(p):
+        _, w_hat, i_q, w_e = derivative(x, p)
+        if abs(w_e) > 0.5:
+            rows.append((np.linalg.eigvals(jacobian(x, p)).real.max(), x[4]))
+    return sorted(rows, key=lambda r: r[1])
+
+
+def bandwidth_scan():
+    """The speed-loop bandwidth alpha_s against the +20 % Rs equilibria: the product's fix."""
+    print("\nspeed-loop bandwidth alpha_s [rad/s] vs the equilibria near zero speed, observer Rs + 20 %%"
+          " (max Re(eig) [1/s] @ omega_m [rad/s]; 5 / T_r = %.1f rad/s)" % (5 / T_R))
+    print("| alpha_s | stabilised | published |")
+    print("|---|---|---|")
+    for a_s in (20, 60, 80, 100, 121.4, 150, 180, 220):
+        cells = []
+        for design in ("stabilised", "published"):
+            r = slowest_near_zero(dict(BASE, rs_hat=1.2 * RS, a_s=float(a_s), design=design))
+            cells.append(", ".join("%+.1f @ %+.2f" % e for e in r) or "none (only omega_e = 0)")
+        print("| %g | %s | %s |" % (a_s, cells[0], cells[1]))
+
+
 if __name__ == "__main__":
     print("| case | omega_m [rad/s] | i_q* [A] | omega_e [rad/s el] | max Re(eig) [1/s] | |")
     print("|---|---|---|---|---|---|")
     for rel in (1.0, 1.05, 1.1, 1.2):
-        table("product (s = +1), Rs_hat = %.2f Rs" % rel, dict(BASE, rs_hat=rel * RS))
+        table("stabilised (s = +1), alpha_s = 20, Rs_hat = %.2f Rs" % rel, dict(BASE, rs_hat=rel * RS))
+    for rel in (1.0, 1.1, 1.2):
+        table("product: stabilised, alpha_s = 5/T_r, Rs_hat = %.2f Rs" % rel, dict(BASE, rs_hat=rel * RS, a_s=5 / T_R))
     for rel in (1.1, 1.2):
         table("paper pole placement k = 1.1, Rs_hat = %.2f Rs" % rel, dict(BASE, rs_hat=rel * RS, pole_factor=1.1, s=0.0))
     for rel in (0.97, 1.0, 1.2):
         table("experiment s = -1, Rs_hat = %.2f Rs" % rel, dict(BASE, rs_hat=rel * RS, s=-1.0))
     mirror_solution()
+    bandwidth_scan()

@@ -32,7 +32,9 @@ struct SpeedControllerParams {
 template <typename T>
 inline PiGains<T> speed_gains(const SpeedControllerParams<T>& p, T x) {
   if (!p.scheduled) return p.pi;
-  const T w = num::clamp(num::div(x - p.low_speed_limit, p.low_speed_blend), T(0.0f), T(1.0f));
+  const T w = num::div(x - p.low_speed_limit, p.low_speed_blend);
+  if (!(w < T(1.0f))) return p.pi;  // exactly the design gains above the blend
+  if (!(w > T(0.0f))) return p.pi_low_speed;
   PiGains<T> g;
   g.kp = p.pi_low_speed.kp + w * (p.pi.kp - p.pi_low_speed.kp);
   g.ki_step = p.pi_low_speed.ki_step + w * (p.pi.ki_step - p.pi_low_speed.ki_step);

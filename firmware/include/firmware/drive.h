@@ -242,7 +242,13 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
   oin.v_applied = num::convert_complex<TE>(v_applied);
   oin.torque_current = num::convert<TE>(s.i_dq.im);
   oin.stator_frequency = num::convert<TE>(s.omega_e);
-  oin.adapt_speed = !magnetising || p.mode != kModeSensorless || s.counter > p.magnetise_steps / 2;
+  // Sensorless: no speed adaptation while magnetising. The stator frequency is zero then, where
+  // the speed is unobservable: adapting it only integrates the model's error (an observer Rs
+  // error drifted it by -2.5 rad/s over the second half of magnetising in Fig. 11) and starts the
+  // speed loop on a wrong estimate, against a braked rotor. From a running start the estimate
+  // is observable again within a slip period. (Adapting over the second half, as before, sent 3 of
+  // 6 noise seeds of Fig. 11 to the mirror solution of docs/results.md; none with this rule.)
+  oin.adapt_speed = !magnetising || p.mode != kModeSensorless;
   oin.adapt_rs = cmd.rs_adaptation && !magnetising;
   est::observer_step(p.observer, s.observer, oin);
   if (s.observer.fault != est::kEstimatorOk) {

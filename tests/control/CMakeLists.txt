@@ -1,0 +1,5 @@
+# Control blocks (control/) in float and in the fixed-point backend.
+add_executable(test_speed_schedule test_speed_schedule.cpp)
+target_link_libraries(test_speed_schedule PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
+gtest_discover_tests(test_speed_schedule DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+target_compile_definitions(test_speed_schedule PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
