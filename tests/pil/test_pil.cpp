@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "../common/scratch_dir.h"
 #include "pil_util.h"
 
 namespace {
@@ -19,10 +20,8 @@ using afo::host::ReplayOutputs;
 
 constexpr double kSeconds = 1.0;  // calibration, magnetising, the speed step at 0.5 s
 
-// Per process: ctest runs the cases of this file in parallel processes.
-std::string temp(const std::string& name) {
-  return testing::TempDir() + "afo_pil_" + std::to_string(::getpid()) + "_" + name;
-}
+// Per process (ctest runs the cases of this file in parallel processes), removed at exit.
+std::string temp(const std::string& name) { return afo::test::scratch_file("afo_pil_", name); }
 
 class Pil : public testing::Test {
  protected:
@@ -117,8 +116,7 @@ TEST(PilPaperScenario, CortexM4ReplaysOfFig12AreBitIdentical) {
   const std::string qemu = AFO_QEMU_ARM;
   if (qemu.empty()) GTEST_SKIP() << "qemu-system-arm not found at configure time";
   const std::string scenario = std::string(AFO_SOURCE_DIR) + "/scenarios/paper_fig12_reversal_3.toml";
-  const std::string dir = (std::filesystem::temp_directory_path() / ("afo_pil_fig12_" + std::to_string(::getpid()))).string();
-  std::filesystem::create_directories(dir);
+  const std::string dir = afo::test::scratch_dir("afo_pil_");
   struct Build { const char* name; std::string elf; bool fixed; };
   const Build builds[] = {{"float", AFO_PIL_M4_ELF, false}, {"Q24", AFO_PIL_M4_FIXED_ELF, true}};
   for (const Build& b : builds) {
@@ -143,7 +141,6 @@ TEST(PilPaperScenario, CortexM4ReplaysOfFig12AreBitIdentical) {
                 differ, rec.outputs.size());
     EXPECT_EQ(differ, 0u) << b.name << ": first differing ISR " << first;
   }
-  std::filesystem::remove_all(dir);
 }
 
 // The ISR deadline on target (firmware/isr.h): the image's HAL clock is the board's CMSDK APB

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/scratch_dir.h"
 #include "config/config_error.h"
 #include "config/motor_params.h"
 #include "hal_host/estimator_replay.h"
@@ -35,10 +36,8 @@ using afo::cfg::ConfigError;
 namespace {
 
 std::string src(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + "/" + rel; }
-// Per process: ctest runs the cases of this file in parallel processes.
-std::string tmp(const std::string& name) {
-  return testing::TempDir() + "replay_" + std::to_string(::getpid()) + "_" + name;
-}
+// Per process (ctest runs the cases of this file in parallel processes), removed at exit.
+std::string tmp(const std::string& name) { return afo::test::scratch_file("afo_replay_", name); }
 
 const char* kScenario = "scenarios/paper_fig12_reversal_3_ideal.toml";
 

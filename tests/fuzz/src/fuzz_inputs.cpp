@@ -15,14 +15,19 @@
 #include "hal_host/trace.h"
 
 namespace {
-std::string scratch_file() {
-  static const std::string path = "/tmp/afo_fuzz_" + std::to_string(::getpid()) +
+// One file per process, removed when the fuzzer exits.
+struct ScratchFile {
+  std::string path = "/tmp/afo_fuzz_" + std::to_string(::getpid()) +
 #if defined(AFO_FUZZ_TRACE)
-                                  ".csv";
+                     ".csv";
 #else
-                                  ".toml";
+                     ".toml";
 #endif
-  return path;
+  ~ScratchFile() { std::remove(path.c_str()); }
+};
+std::string scratch_file() {
+  static const ScratchFile file;
+  return file.path;
 }
 }  // namespace
 
