@@ -149,10 +149,10 @@ TEST(Sweep, BadArgumentsExit2) {
   EXPECT_EQ(code(" --scenario '" + kBase + "' --speeds 1 --loads 0 --gain-design foo"), 2);
 }
 
-// --- Issue 5 must-show with the product design (published gain), both variants ---
+// --- Issue 5 must-show with the product design (stabilised gain + low-speed speed loop), both variants ---
 
 namespace {
-// gain_design < 0: the scenario's own (the product's published gain); else the est::ObserverGainDesign
+// gain_design < 0: the scenario's own (the product's stabilised gain); else the est::ObserverGainDesign
 // to run with. The regeneration scenarios trace at full rate ([log] decimation = 1).
 afo::host::Trace run_scenario(const std::string& name, int gain_design = -1) {
   const auto d = temp_dir(name);
@@ -212,13 +212,13 @@ TEST_P(SlowReversal, MustShow) {
 }
 INSTANTIATE_TEST_SUITE_P(Variants, SlowReversal, ::testing::Values("slow_reversal_rated_ideal", "slow_reversal_rated"));
 
-// The G(0)-closed-form design (kGainStabilised, the product default before the published one)
+// The published design (kGainPublished, selectable; the product default from session 2 to 535fc26)
 // still meets the ideal 8 rad/s case; its other outcomes are reported in docs/sweep.md.
-TEST(RegenStabilisedDesign, Regen8rads50pctIdeal) {
-  const afo::host::Trace raw = run_scenario("regen_8rads_50pct_ideal", 2);
+TEST(RegenPublishedDesign, Regen8rads50pctIdeal) {
+  const afo::host::Trace raw = run_scenario("regen_8rads_50pct_ideal", 3);
   const afo::host::Trace c = afo::host::smooth_trace(raw, 0.01);
   const double err = afo::host::window_stat(c, 1.0, 5.4, afo::host::WindowExpr::abs_err_hat, afo::host::WindowOp::max);
-  std::printf("regen_8rads_50pct_ideal (stabilised): max |omega_hat - omega_m| from 1 s: %.4f rad/s\n", err);
+  std::printf("regen_8rads_50pct_ideal (published): max |omega_hat - omega_m| from 1 s: %.4f rad/s\n", err);
   EXPECT_LE(err, 0.5);
   EXPECT_LT(afo::host::first_fault_time(raw), 0.0);
 }
