@@ -45,14 +45,20 @@ inline T dead_time_loss(const ModulatorParams<T>& p, T vdc, T current) {
   return (vdc * p.dead_time_fraction + p.device_drop) * f;
 }
 
+// The per-phase losses for the phase currents of the current vector i.
+template <typename T>
+inline void dead_time_losses(const ModulatorParams<T>& p, T vdc, const num::Complex<T>& i, T loss[3]) {
+  T i3[3];
+  inverse_clarke(i, i3[0], i3[1], i3[2]);
+  for (int k = 0; k < 3; ++k) loss[k] = dead_time_loss(p, vdc, i3[k]);
+}
+
 // The loss vector (alpha-beta) for the phase currents of the current vector i: what the
 // hardware subtracts from the commanded average voltage.
 template <typename T>
 inline num::Complex<T> dead_time_loss_vector(const ModulatorParams<T>& p, T vdc, const num::Complex<T>& i) {
-  T i3[3];
-  inverse_clarke(i, i3[0], i3[1], i3[2]);
   T loss[3];
-  for (int k = 0; k < 3; ++k) loss[k] = dead_time_loss(p, vdc, i3[k]);
+  dead_time_losses(p, vdc, i, loss);
   return clarke(loss[0], loss[1], loss[2]);
 }
 
@@ -69,13 +75,9 @@ inline ModulatorOutput<T> modulate(const ModulatorParams<T>& p, const num::Compl
                                    const num::Complex<T>& i_expected, T vdc) {
   T v[3];
   inverse_clarke(v_ref, v[0], v[1], v[2]);
-  T i[3];
-  inverse_clarke(i_expected, i[0], i[1], i[2]);
-  T loss[3];
-  for (int k = 0; k < 3; ++k) {
-    loss[k] = p.compensate ? dead_time_loss(p, vdc, i[k]) : T(0.0f);
-    v[k] = v[k] + loss[k];
-  }
+  T loss[3] = {T(0.0f), T(0.0f), T(0.0f)};
+  if (p.compensate) dead_time_losses(p, vdc, i_expected, loss);
+  for (int k = 0; k < 3; ++k) v[k] = v[k] + loss[k];
   const T v_max = num::max_of(v[0], num::max_of(v[1], v[2]));
   const T v_min = num::min_of(v[0], num::min_of(v[1], v[2]));
   const T offset = T(0.5f) * (v_max + v_min);

@@ -84,6 +84,16 @@ inline float steady_voltage(const MotorConfig& m, float lam, float te, float ome
 }
 }  // namespace detail
 
+// Speed PI for a double pole at -a [rad/s] (docs/equations.md 8.2): kp = 2 a J, ki = a^2 J, in
+// per unit (torque T_b per mechanical speed omega_b / p_p), ki per speed-loop step h_speed.
+template <typename T>
+inline ctl::PiGains<T> speed_pi_gains(float a, const MotorConfig& m, const PerUnitBase& b, float h_speed) {
+  ctl::PiGains<T> g;
+  g.kp = T(2.0f * a * m.inertia * b.mech_speed / b.torque);
+  g.ki_step = T(a * a * m.inertia * b.mech_speed / b.torque * h_speed);
+  return g;
+}
+
 template <typename T>
 DriveParams<T> make_drive_params(const DriveConfig& c) {
   typedef typename EstimatorScalar<T>::type TE;
@@ -126,16 +136,10 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   // Speed loop: double pole at -alpha_s for J s^2 + kp s + ki (docs/equations.md), in per unit:
   // torque T_b per mechanical speed omega_b/p_p.
   const float h_speed = h * static_cast<float>(p.speed_decimation);
-  const float a_s = c.control.speed_bandwidth;
-  p.speed.pi.kp = T(2.0f * a_s * m.inertia * b.mech_speed / b.torque);
-  p.speed.pi.ki_step = T(a_s * a_s * m.inertia * b.mech_speed / b.torque * h_speed);
+  p.speed.pi = speed_pi_gains<T>(c.control.speed_bandwidth, m, b, h_speed);
   const float a_low = c.control.speed_bandwidth_low_speed;
   p.speed.scheduled = a_low > 0.0f && c.control.low_speed_blend > 0.0f;
-  p.speed.pi_low_speed = p.speed.pi;
-  if (p.speed.scheduled) {
-    p.speed.pi_low_speed.kp = T(2.0f * a_low * m.inertia * b.mech_speed / b.torque);
-    p.speed.pi_low_speed.ki_step = T(a_low * a_low * m.inertia * b.mech_speed / b.torque * h_speed);
-  }
+  p.speed.pi_low_speed = p.speed.scheduled ? speed_pi_gains<T>(a_low, m, b, h_speed) : p.speed.pi;
   p.speed.low_speed_limit = T(c.control.low_speed_limit / b.mech_speed);
   p.speed.low_speed_blend = T(num::max_of(c.control.low_speed_blend, 1.0e-3f) / b.mech_speed);
   p.speed.max_accel_step = T(c.control.max_accel * h_speed / b.mech_speed);

@@ -237,8 +237,8 @@ afo::fw::DriveConfig default_drive_config(const afo::cfg::MotorParams& m, const 
   // Estimator (docs/equations.md).
   // Stabilised (docs/equations.md 7.3) with the low-speed speed-loop bandwidth above: that pair
   // holds Fig. 11's zero-speed equilibrium under a 20 % Rs error and keeps the regenerating band
-  // within 2 rad/s electrical (docs/results.md, docs/sweep.md). The published gain (7.4) has no
-  // such equilibrium at +20 % Rs.
+  // within 2 rad/s electrical on 5 s cases (not on 30-60 s runs: docs/sweep.md 2.6). The published
+  // gain (7.4) has no such equilibrium at +20 % Rs.
   c.estimator.gain_design = 2;
   c.estimator.pole_factor = 1.0f;
   c.estimator.slip_margin = 1.2f;
