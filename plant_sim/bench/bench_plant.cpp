@@ -1,8 +1,8 @@
 // Plant benchmark (not a test): simulated seconds per wall second for 2 s of representative
 // operation: the paper motor running at about 100 rad/s (viscous load), sinusoidal duties (V/f,
-// 10 kHz PWM), stiff DC link, after 0.5 s of run-up. Prints CVODE steps, RHS evaluations and
-// reinits per control period, and the largest deviation of current and speed from a reference run
-// (CVODE, rtol 1e-11) sampled at every period end.
+// 10 kHz PWM), stiff DC link, after 0.5 s of run-up, with each integration method. Prints solver
+// steps, RHS evaluations and reinits per control period, and the largest deviation of current and
+// speed from a reference run (CVODE, rtol 1e-11) sampled at every period end.
 #include <array>
 #include <chrono>
 #include <cmath>

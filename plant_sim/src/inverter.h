@@ -52,8 +52,6 @@ class Inverter {
  public:
   Inverter(const InverterConfig& config, double period) : config_(config), period_(period) {}
 
-  const InverterConfig& config() const { return config_; }
-
   // --- the period's switch pattern ---
   void set_gates_off();                      // all legs off (diodes only), turn-on delays cleared
   void set_averaged(const double duty[3]);   // averaged legs at these duties

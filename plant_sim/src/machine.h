@@ -23,7 +23,6 @@ class Machine {
   // `segment_mid` (so that it never falls inside a segment).
   double rs_at(double t, double segment_mid) const;
   bool rs_drifts() const { return drift_.rel != 0.0; }
-  const RsDrift& drift() const { return drift_; }
 
   // (1s) without its voltage term: f = a1 i + n (1/T_r - j omega_r) lam [A/s], so that
   // p i = f + v / L_sigma. x is the state (state.h).
@@ -56,20 +55,18 @@ class Machine {
   void electrical_state(const double* x, std::complex<double> z[2]) const;
   void set_electrical_state(const std::complex<double> z[2], double* x) const;
 
-  const afo::cfg::MotorParams& params() const { return m_; }
   double l_sigma() const { return l_sigma_; }
-  double t_r() const { return t_r_; }
-  double n() const { return n_; }
   double pole_pairs() const { return pole_pairs_; }
-  // r_r = Lm^2 / (Lr T_r L_sigma) [1/s] (section 1), so a1 = -(Rs/L_sigma + r_r).
-  double r_r() const { return r_r_; }
-  double a4() const { return a4_; }  // Lm / T_r [H/s]
-  double torque_constant() const { return torque_constant_; }  // 3/2 p_p Lm/Lr [N m / (Wb A)]
 
  private:
   afo::cfg::MotorParams m_;
   RsDrift drift_;
-  double l_sigma_, t_r_, n_, pole_pairs_, r_r_, a4_, torque_constant_, voltage_gain_, inv_t_r_;
+  double l_sigma_, t_r_, n_, pole_pairs_;
+  double r_r_;              // Lm^2 / (Lr T_r L_sigma) [1/s] (section 1): a1 = -(Rs/L_sigma + r_r)
+  double a4_;               // Lm / T_r
+  double torque_constant_;  // 3/2 p_p Lm/Lr
+  double voltage_gain_;     // 1 / L_sigma
+  double inv_t_r_;          // 1 / T_r
 };
 
 }  // namespace afo::plant
