@@ -59,7 +59,8 @@ bool ExactIntegrator::step(double tb, const double v0[2], double r_series) {
   double* y = s.y;
   const double t = s.t;
 
-  // p z = A z + b e^{s tau}: the stator voltage over the interval as the input.
+  // p z = A z + b e^{s tau}, eqs. (1s), (2s) (docs/equations.md section 2): the stator voltage
+  // over the interval as the input.
   LinearSystem<kZ> sys;
   cplx z0[kZ];
   machine.electrical_state(y, z0);
@@ -80,23 +81,23 @@ bool ExactIntegrator::step(double tb, const double v0[2], double r_series) {
   const double rs = machine.rs_at(t + 0.5 * h, s.segment_mid) + r_series;  // Rs(t) frozen at the midpoint
   machine.electrical_matrix(machine.pole_pairs() * omega0, rs, sys.a);
 
-  // The rotor speed over the interval: omega(tau) = omega0 + g tau + g' tau^2 / 2 from the torque
-  // and its rate at the start (the load torque's rate neglected against the electrical torque's),
-  // taken into A as its least-squares line, omega0 - g' h^2/12 + (g + g' h/2) tau: the mean and
-  // the slope are right, the error is of the order of g' h^3.
-  const double torque0 = machine.torque(z0);
-  const double g0 = mechanics.speed_derivative(torque0, mechanics.load_torque(t, omega0, s.segment_mid), omega0);
+  // The rotor speed over the interval: omega(tau) = omega0 + g0 tau + g0' tau^2 / 2 from the
+  // torque (3) and its rate at the start (the load torque's rate neglected against the
+  // electrical torque's), taken into A as its least-squares line over [0, h],
+  // omega0 - g0' h^2/12 + (g0 + g0' h/2) tau: the mean and the slope are right, the error is of
+  // the order of g0' h^3 (plant_sim/README.md, "Integrator").
+  const double g0 = mechanics.speed_derivative(machine.torque(z0), mechanics.load_torque(t, omega0, s.segment_mid), omega0);
   if (!mechanics.held()) {
-    cplx dz[kZ];
+    cplx dz[kZ];  // p z at the start, (1s), (2s)
     for (int r = 0; r < kZ; ++r) {
       dz[r] = sys.b[r];
       for (int c = 0; c < kZ; ++c) dz[r] += mul(sys.a[r][c], z0[c]);
     }
-    const double g1 = mechanics.speed_derivative(machine.torque_rate(z0, dz), 0.0, g0);
+    const double g0_rate = mechanics.speed_derivative(machine.torque_rate(z0, dz), 0.0, g0);
     const double p = machine.pole_pairs();
-    machine.electrical_matrix(p * (omega0 - g1 * h * h / 12.0), rs, sys.a);
+    machine.electrical_matrix(p * (omega0 - g0_rate * h * h / 12.0), rs, sys.a);
     machine.speed_derivative_of_matrix(sys.a_rate);
-    const double omega_r_rate = p * (g0 + 0.5 * g1 * h);
+    const double omega_r_rate = p * (g0 + 0.5 * g0_rate * h);  // [rad/s^2 electrical]
     for (int r = 0; r < kZ; ++r)
       for (int c = 0; c < kZ; ++c) sys.a_rate[r][c] *= omega_r_rate;
     sys.varying = true;
@@ -108,15 +109,16 @@ bool ExactIntegrator::step(double tb, const double v0[2], double r_series) {
     for (int k = 0; k < 3; ++k)
       if (s.inverter.sign_sensitive(k) && !keeps_sign(z, k, s.inverter.cond()[k])) return false;
 
-  // Mechanics: Simpson's rule with the torque of the exact solution at the start, middle and end.
-  const double omega_m = omega0 + 0.5 * h * g0;
-  const double gm = mechanics.speed_derivative(machine.torque(z.mid()),
-                                               mechanics.load_torque(t + 0.5 * h, omega_m, s.segment_mid), omega_m);
-  const double omega_e = omega0 + h * gm;
-  const double ge = mechanics.speed_derivative(machine.torque(z.end()),
-                                               mechanics.load_torque(t + h, omega_e, s.segment_mid), omega_e);
-  const double omega1 = omega0 + h / 6.0 * (g0 + 4.0 * gm + ge);
-  const double omega_half = 0.5 * (omega0 + omega1) + h / 8.0 * (g0 - ge);  // cubic Hermite midpoint
+  // Mechanics, J d omega_m/dt = T_e - T_L - B omega_m (3): Simpson's rule with the torque of the
+  // exact solution at the start, middle and end, the load at the speeds predicted for them.
+  const double omega_mid = omega0 + 0.5 * h * g0;
+  const double g_mid = mechanics.speed_derivative(
+      machine.torque(z.mid()), mechanics.load_torque(t + 0.5 * h, omega_mid, s.segment_mid), omega_mid);
+  const double omega_end = omega0 + h * g_mid;
+  const double g_end = mechanics.speed_derivative(
+      machine.torque(z.end()), mechanics.load_torque(t + h, omega_end, s.segment_mid), omega_end);
+  const double omega1 = omega0 + h / 6.0 * (g0 + 4.0 * g_mid + g_end);
+  const double omega_half = 0.5 * (omega0 + omega1) + h / 8.0 * (g0 - g_end);  // cubic Hermite midpoint
   y[kThetaM] += h / 6.0 * (omega0 + 4.0 * omega_half + omega1);
   y[kOmegaM] = omega1;
 

@@ -11,9 +11,9 @@
 // (s = 0: a constant input; A' = 0: a constant matrix, where the series is the matrix
 // exponential's action e^{A tau} z0 + int_0^tau e^{A (tau - u)} b e^{s u} du). It is summed until
 // its terms fall below the rounding of the state, so the result is exact to machine precision.
-// The caller keeps ||A|| h <= kMaxNormStep (and |s| h, ||A'|| h^2 likewise), where it converges in
-// about ten terms: no exponential is formed, so the cost does not depend on whether an interval
-// length recurs.
+// The caller keeps ||A|| h and |s| h <= kMaxNormStep (A' h^2 is smaller by orders of magnitude
+// here), where it converges in about ten terms: no exponential is formed, so the cost does not
+// depend on whether an interval length recurs.
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -142,7 +142,7 @@ class TaylorSolution {
       if (rotating) {
         for (int r = 0; r < N; ++r) {
           u[r] = mul(u[r], sys.s) * inv;                          // b s^{k+1} / (k+1)!
-          input_integral[r] += u[r] * (hk * kReciprocal[k + 2]);  // int_0^h b s^{k+1} tau^{k+1} / (k+1)!
+          input_integral[r] += u[r] * (hk * h * kReciprocal[k + 2]);  // int_0^h b s^{k+1} tau^{k+1} / (k+1)!
           input_term = std::max(input_term, magnitude_bound(u[r]));
         }
       } else if (k == 0) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <stdexcept>
 #include <vector>
 
@@ -96,6 +97,31 @@ struct Plant::Impl {
     t = tb;
   }
 
+  // The switching inverter's period: its intervals in turn; the exact method takes a run of
+  // intervals with one equivalent circuit (a dead band and its neighbour) in one piece.
+  void advance_switching(const double d[3], double t0, double t_end) {
+    const PeriodPlan plan = sys.inverter.plan_period(d);
+    auto end_of = [&](int s) { return plan.end[s] >= T ? t_end : t0 + plan.end[s]; };
+    for (int s = 0; s < plan.count;) {
+      EquivalentRun run;
+      if (exact && sys.inverter.equivalent_run(plan, s, sys.y, run) && run.last > s &&
+          !breakpoint_inside(end_of(run.last))) {
+        sys.inverter.set_equivalent_switches(run);
+        sys.segment_mid = 0.5 * (sys.t + end_of(run.last));
+        sys.resolve_conduction(sys.t);
+        need_resolve = true;  // whatever happens, the next interval's switches are set anew
+        if (exact->try_segment(end_of(run.last))) {
+          s = run.last + 1;
+          continue;
+        }
+      }
+      if (sys.inverter.set_switches(plan.sw[s])) need_resolve = true;
+      integrate_to(end_of(s));
+      ++s;
+    }
+    sys.inverter.finish_period(d);
+  }
+
   void advance(const std::array<double, 3>& duty_in, bool gates) {
     reuse_first_step = true;
     double& t = sys.t;
@@ -115,26 +141,7 @@ struct Plant::Impl {
       need_resolve = true;
       integrate_to(t_end);
     } else {
-      const PeriodPlan plan = sys.inverter.plan_period(d);
-      auto end_of = [&](int s) { return plan.end[s] >= T ? t_end : t0 + plan.end[s]; };
-      for (int s = 0; s < plan.count;) {
-        // The exact method takes a run of intervals with one equivalent circuit in one piece.
-        EquivalentRun run;
-        if (exact && sys.inverter.equivalent_run(plan, s, y, run) && run.last > s && !breakpoint_inside(end_of(run.last))) {
-          sys.inverter.set_equivalent_switches(run);
-          sys.segment_mid = 0.5 * (t + end_of(run.last));
-          sys.resolve_conduction(t);
-          need_resolve = true;  // whatever happens, the next interval's switches are set anew
-          if (exact->try_segment(end_of(run.last))) {
-            s = run.last + 1;
-            continue;
-          }
-        }
-        if (sys.inverter.set_switches(plan.sw[s])) need_resolve = true;
-        integrate_to(end_of(s));
-        ++s;
-      }
-      sys.inverter.finish_period(d);
+      advance_switching(d, t0, t_end);
     }
     sys.inverter.set_gates_state(gates);
     t = t_end;
@@ -164,9 +171,20 @@ struct Plant::Impl {
   void advance_sine(double dt) {
     reuse_first_step = false;
     double* y = sys.y;
+    const double t0 = sys.t;
     const double q_va0 = y[kQVAlpha], q_vb0 = y[kQVBeta], q_ia0 = y[kQIAlpha], q_ib0 = y[kQIBeta];
+    const double i0[2] = {y[kIAlpha], y[kIBeta]};
     sys.sine = true;
-    integrate_to(sys.t + dt);
+    integrate_to(t0 + dt);
+    if (averages_outside) {  // not integrated by CVODE: the supply's exact mean, the current's trapezoid
+      const std::complex<double> v_int = sys.sine_supply.voltage_integral(t0, dt);
+      y[kQVAlpha] = q_va0 + v_int.real();
+      y[kQVBeta] = q_vb0 + v_int.imag();
+      y[kQIAlpha] = q_ia0 + 0.5 * (i0[0] + y[kIAlpha]) * dt;
+      y[kQIBeta] = q_ib0 + 0.5 * (i0[1] + y[kIBeta]) * dt;
+    }
+    i_start[0] = y[kIAlpha];
+    i_start[1] = y[kIBeta];
     update_truth(y[kQVAlpha] - q_va0, y[kQVBeta] - q_vb0, y[kQIAlpha] - q_ia0, y[kQIBeta] - q_ib0, dt);
   }
 

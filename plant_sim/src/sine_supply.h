@@ -24,6 +24,11 @@ class SineSupply {
     return {v[0], v[1]};
   }
   double omega() const { return omega_; }
+  // int_t^{t+dt} v [V s].
+  std::complex<double> voltage_integral(double t, double dt) const {
+    if (omega_ == 0.0) return voltage_vector(t) * dt;
+    return voltage_vector(t) * (std::exp(std::complex<double>(0.0, omega_ * dt)) - 1.0) / std::complex<double>(0.0, omega_);
+  }
 
  private:
   double peak_;   // [V]

@@ -57,7 +57,6 @@ TEST_P(SteadyState, MatchesEquivalentCircuit) {
   // rtol = 1e-6 the steady-state bias is 2e-4..5e-4 relative (README), inside 0.1 % but closer.
   cfg.integrator.rtol = 1e-9;
   cfg.integrator.atol_current = cfg.integrator.atol_flux = 1e-10;
-  cfg.sine_supply.enabled = true;
   cfg.mechanics.imposed_speed = true;
   cfg.mechanics.initial_speed = (1.0 - slip) * kSyncMech;
   Plant p(cfg);

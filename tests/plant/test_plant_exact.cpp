@@ -28,8 +28,11 @@ PlantConfig default_config(Integrator method) {
   return c;
 }
 
+// The reference: CVODE at rtol 1e-10, integrating the period averages too (with the ledger on,
+// they are never computed outside CVODE).
 PlantConfig tight_cvode(PlantConfig c) {
   c.integrator.method = Integrator::cvode;
+  c.integrator.energy_ledger = true;
   c.integrator.rtol = 1e-10;
   c.integrator.atol_current = c.integrator.atol_flux = 1e-11;
   c.integrator.atol_speed = 1e-10;
@@ -45,7 +48,6 @@ class DefaultIntegrator : public ::testing::TestWithParam<Integrator> {};
 TEST_P(DefaultIntegrator, SineSupplySteadyCurrentMatchesEquivalentCircuit) {
   for (double slip : {0.0, 0.076, -0.076}) {
     PlantConfig cfg = default_config(GetParam());
-    cfg.sine_supply.enabled = true;
     cfg.mechanics.imposed_speed = true;
     cfg.mechanics.initial_speed = (1.0 - slip) * kSyncMech;
     Plant p(cfg);
@@ -99,6 +101,7 @@ INSTANTIATE_TEST_SUITE_P(Plant, DefaultIntegrator, ::testing::Values(Integrator:
 // Exact against tight CVODE, period by period, with the same inputs.
 struct Deviation {
   double current = 0.0, speed = 0.0, flux = 0.0;
+  double current_average = 0.0, voltage_average = 0.0;  // over each period (PlantTruth::*_avg, v_*)
   double cvode_segments_per_period = 0.0;
 };
 
@@ -113,6 +116,9 @@ Deviation compare_with_tight_cvode(const PlantConfig& cfg, int periods, Input in
     d.current = std::max({d.current, std::fabs(x.i_alpha - y.i_alpha), std::fabs(x.i_beta - y.i_beta)});
     d.flux = std::max({d.flux, std::fabs(x.lam_alpha - y.lam_alpha), std::fabs(x.lam_beta - y.lam_beta)});
     d.speed = std::max(d.speed, std::fabs(x.omega_m - y.omega_m));
+    d.current_average =
+        std::max({d.current_average, std::fabs(x.i_alpha_avg - y.i_alpha_avg), std::fabs(x.i_beta_avg - y.i_beta_avg)});
+    d.voltage_average = std::max({d.voltage_average, std::fabs(x.v_alpha - y.v_alpha), std::fabs(x.v_beta - y.v_beta)});
   }
   d.cvode_segments_per_period =
       static_cast<double>(a.stats().cvode_segments) / static_cast<double>(std::max<uint64_t>(1, a.stats().periods));
@@ -137,34 +143,41 @@ Deviation dead_time_run(double dead_time, double device_drop, double device_resi
 TEST(ExactMethod, DeadTimeZeroCrossingsMatchTightCvode) {
   const Deviation d = dead_time_run(2e-6, 0.0, 0.0);
   std::printf("exact vs CVODE rtol 1e-10, 5 Hz V/f, 2 us dead time, 0.4 s: max |di| %.2e A, |dlam| %.2e Wb, "
-              "|domega| %.2e rad/s; %.3f CVODE segments per period\n",
-              d.current, d.flux, d.speed, d.cvode_segments_per_period);
+              "|domega| %.2e rad/s, period averages |di| %.2e A, |dv| %.2e V; %.3f CVODE segments per period\n",
+              d.current, d.flux, d.speed, d.current_average, d.voltage_average, d.cvode_segments_per_period);
   EXPECT_GT(d.cvode_segments_per_period, 0.001);  // zero crossings in dead bands did occur
   EXPECT_LT(d.current, 1e-5);
   EXPECT_LT(d.speed, 1e-4);
+  EXPECT_LT(d.current_average, 1e-5);
+  EXPECT_LT(d.voltage_average, 1e-3);
 }
 
 TEST(ExactMethod, DeviceDropMatchesTightCvode) {
   const Deviation d = dead_time_run(1e-6, 1.5, 0.5);
   std::printf("exact vs CVODE rtol 1e-10, 5 Hz V/f, 1 us dead time, 1.5 V + 0.5 ohm, 0.4 s: max |di| %.2e A, "
-              "|dlam| %.2e Wb, |domega| %.2e rad/s; %.3f CVODE segments per period\n",
-              d.current, d.flux, d.speed, d.cvode_segments_per_period);
+              "|dlam| %.2e Wb, |domega| %.2e rad/s, period averages |di| %.2e A, |dv| %.2e V; %.3f CVODE segments "
+              "per period\n",
+              d.current, d.flux, d.speed, d.current_average, d.voltage_average, d.cvode_segments_per_period);
   EXPECT_GT(d.cvode_segments_per_period, 0.001);
   EXPECT_LT(d.current, 1e-5);
   EXPECT_LT(d.speed, 1e-4);
+  EXPECT_LT(d.current_average, 1e-5);
+  EXPECT_LT(d.voltage_average, 1e-3);
 }
 
 // Direct-on-line start on the sine supply: up to ~1e4 rad/s^2 on the paper motor's small inertia,
 // the hardest case for an electrical solution at a given speed within each interval.
 TEST(ExactMethod, DirectOnLineStartMatchesTightCvode) {
   PlantConfig cfg = default_config(Integrator::exact);
-  cfg.sine_supply.enabled = true;
   cfg.mechanics.load.push_back({LoadTerm::Kind::viscous, 0.0, 0.0, 0.0, 2e-3, 0.05});
   const Deviation d = compare_with_tight_cvode(cfg, 5000, [](Plant& p, int) { p.advance_sine(1e-4); });
-  std::printf("exact vs CVODE rtol 1e-10, DOL start 0.5 s: max |di| %.2e A, |dlam| %.2e Wb, |domega| %.2e rad/s\n",
-              d.current, d.flux, d.speed);
+  std::printf("exact vs CVODE rtol 1e-10, DOL start 0.5 s: max |di| %.2e A, |dlam| %.2e Wb, |domega| %.2e rad/s, "
+              "averages over 0.1 ms |di| %.2e A, |dv| %.2e V\n",
+              d.current, d.flux, d.speed, d.current_average, d.voltage_average);
   EXPECT_LT(d.current, 1e-5);
   EXPECT_LT(d.speed, 1e-4);
+  EXPECT_LT(d.current_average, 1e-5);
+  EXPECT_LT(d.voltage_average, 1e-3);
 }
 
 // Gates off: the currents decay through the diodes to zero and stay zero (terminals floating at

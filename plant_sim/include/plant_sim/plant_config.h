@@ -74,10 +74,9 @@ struct MechanicsConfig {
   std::vector<LoadTerm> load;
 };
 
-// Ideal three-phase sinusoidal supply for validation (direct-on-line start), used instead of the
-// inverter when enabled.
+// Ideal three-phase sinusoidal supply for validation (direct-on-line start): it drives the machine
+// instead of the inverter in Plant::advance_sine.
 struct SineSupplyConfig {
-  bool enabled = false;
   double voltage_ll_rms = 380.0;  // [V]
   double frequency = 50.0;        // [Hz]
 };
