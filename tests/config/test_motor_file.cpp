@@ -2,11 +2,9 @@
 // reported with file, line and key.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
-
 #include "config/config_error.h"
 #include "config/motor_params.h"
+#include "motor_text.h"
 
 using afo::cfg::ConfigError;
 using afo::cfg::MotorParams;
@@ -14,27 +12,14 @@ using afo::cfg::MotorParams;
 namespace {
 const std::string kPaper = std::string(AFO_SOURCE_DIR) + "/motors/paper_250w.toml";
 
+using afo::test::line_of;
+using afo::test::replace;
+
 std::string write_temp(const std::string& name, const std::string& text) {
-  std::string path = testing::TempDir() + name;
-  std::ofstream(path) << text;
-  return path;
+  return afo::test::write_motor(name, text);
 }
 
-std::string paper_text() {
-  std::ifstream f(kPaper);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  auto pos = s.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return s.replace(pos, from.size(), to);
-}
-
-int line_of(const std::string& text, const std::string& needle) {
-  auto pos = text.find(needle);
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
+std::string paper_text() { return afo::test::read_text(kPaper); }
 }  // namespace
 
 TEST(MotorFile, PaperMotorMatchesMathNote) {
@@ -75,18 +60,9 @@ class BadMotorFile : public testing::TestWithParam<BadCase> {};
 
 TEST_P(BadMotorFile, ReportsFileLineAndKey) {
   const BadCase& c = GetParam();
-  std::string text = replace(paper_text(), c.from, c.to);
-  std::string path = write_temp(std::string("bad_motor_") + c.key + ".toml", text);
-  try {
-    afo::cfg::load_motor_file(path);
-    FAIL() << "accepted a motor file with " << c.what;
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(e.key(), c.key) << e.what();
-    EXPECT_EQ(e.line(), line_of(text, c.to)) << e.what();
-    EXPECT_NE(std::string(e.what()).find(c.reason_part), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(path + ":"), std::string::npos) << e.what();
-  }
+  const std::string text = replace(paper_text(), c.from, c.to);
+  afo::test::expect_rejected(std::string("bad_motor_") + c.key + ".toml", text, c.key, line_of(text, c.to),
+                             c.reason_part);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -126,5 +102,31 @@ TEST(MotorFile, MissingTableNamed) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "mechanics");
+  }
+}
+
+// The files that predate the optional tables read as they always did: the same values, and
+// none of the new keys or tables (absent, not defaulted to something the plant would use).
+TEST(MotorFile, ExistingFilesReadAsBefore) {
+  const MotorParams g = afo::cfg::load_motor_file(std::string(AFO_SOURCE_DIR) + "/motors/generic_2p2kw.toml");
+  EXPECT_EQ(g.pole_pairs, 2);
+  EXPECT_DOUBLE_EQ(g.rated_power, 2200.0);
+  EXPECT_DOUBLE_EQ(g.rated_voltage_ll_rms, 400.0);
+  EXPECT_DOUBLE_EQ(g.rated_torque, 14.5);
+  EXPECT_DOUBLE_EQ(g.rated_current_rms, 4.8);
+  EXPECT_DOUBLE_EQ(g.rs, 2.9);
+  EXPECT_DOUBLE_EQ(g.rr, 2.4);
+  EXPECT_DOUBLE_EQ(g.ls, 0.292);
+  EXPECT_DOUBLE_EQ(g.lm, 0.280);
+  EXPECT_DOUBLE_EQ(g.inertia, 0.0062);
+  EXPECT_DOUBLE_EQ(g.viscous_friction, 0.001);
+  EXPECT_DOUBLE_EQ(g.rated_flux, 0.95);
+  EXPECT_DOUBLE_EQ(g.max_current, 13.0);
+  for (const MotorParams& m : {g, afo::cfg::load_motor_file(kPaper)}) {
+    EXPECT_FALSE(m.rated_speed || m.rated_power_factor || m.rated_efficiency) << m.name;
+    EXPECT_EQ(m.connection, afo::cfg::Connection::kUnknown) << m.name;
+    EXPECT_FALSE(m.saturation || m.iron_loss || m.friction || m.thermal) << m.name;
+    EXPECT_DOUBLE_EQ(m.lm_incremental(3.0), m.lm) << m.name;
+    EXPECT_DOUBLE_EQ(m.friction_torque(100.0), m.viscous_friction * 100.0) << m.name;
   }
 }
