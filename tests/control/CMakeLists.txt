@@ -1,4 +1,11 @@
-# Control blocks (control/) in float and in the fixed-point backend.
+# Control blocks (control/) against their closed forms, linked against afo_control alone.
+afo_unit_test(test_control afo_control
+  test_pi_controller.cpp test_transforms.cpp test_modulator.cpp test_rotor_flux_model.cpp
+  test_speed_controller.cpp test_current_controller.cpp test_flux_reference.cpp test_voltage_limit.cpp
+  test_encoder_speed.cpp test_current_balance.cpp)
+
+# The speed loop's low-speed schedule, including what make_drive_params derives (needs the
+# firmware and the scenario reader).
 add_executable(test_speed_schedule test_speed_schedule.cpp)
 target_link_libraries(test_speed_schedule PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 gtest_discover_tests(test_speed_schedule DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")

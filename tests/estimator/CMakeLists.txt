@@ -1,3 +1,12 @@
+# The estimator's laws against their closed forms and the machine model, linked against
+# afo_estimator alone: the product's (stabilised gain, decoupled Rs law) and, in a target of
+# their own, the alternative designs and the Popov law.
+afo_unit_test(test_estimator_laws afo_estimator
+  test_observer_model.cpp test_speed_adaptation.cpp test_rs_adaptation.cpp test_observer_gain.cpp
+  test_adaptive_flux_observer.cpp)
+afo_unit_test(test_estimator_alternatives afo_estimator test_alternative_laws.cpp)
+
+# The discretisation in the host closed loop (firmware + plant).
 add_executable(test_estimator test_discretisation.cpp)
 target_link_libraries(test_estimator PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 target_compile_definitions(test_estimator PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
