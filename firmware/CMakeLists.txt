@@ -7,5 +7,5 @@ target_link_libraries(afo_firmware INTERFACE afo_estimator afo_control afo_hal_i
 # of every build (a violation breaks the build, not just a test).
 add_library(afo_firmware_cxx03_check OBJECT check/cxx03_instantiation.cpp)
 set_target_properties(afo_firmware_cxx03_check PROPERTIES CXX_STANDARD 98 CXX_EXTENSIONS OFF)
-target_compile_options(afo_firmware_cxx03_check PRIVATE -std=c++03 -pedantic-errors -Werror)
+target_compile_options(afo_firmware_cxx03_check PRIVATE -std=c++03 -pedantic-errors)  # -Werror: afo_target_warnings
 target_link_libraries(afo_firmware_cxx03_check PRIVATE afo_firmware afo_target_warnings)

@@ -1,6 +1,7 @@
 # hal/c2000 on the host: TI's cl2000 and C2000Ware are not available here, so the C2000 HAL, the
 # target main (all four build levels) and the ISR instantiation Drive<float>::on_pwm_interrupt
-# <C2000Hal> are compiled - never linked - as C++03 with -pedantic-errors -Werror against
+# <C2000Hal> are compiled - never linked - as C++03 with -pedantic-errors and the target warning set
+# (-Werror) against
 # hal_c2000/driverlib_decl.h, a declaration-only header of the driverlib API the HAL uses.
 set(AFO_C2000_DIR ${CMAKE_SOURCE_DIR}/hal/c2000)
 foreach(level 1 2 3 4)
@@ -14,7 +15,7 @@ foreach(level 1 2 3 4)
   set_target_properties(${t} PROPERTIES CXX_STANDARD 98 CXX_EXTENSIONS OFF)
   target_compile_definitions(${t} PRIVATE AFO_C2000_DECL_ONLY=1 AFO_BUILD_LEVEL=${level})
   target_include_directories(${t} PRIVATE ${AFO_C2000_DIR}/include)
-  target_compile_options(${t} PRIVATE -std=c++03 -pedantic-errors -Werror)
+  target_compile_options(${t} PRIVATE -std=c++03 -pedantic-errors)  # -Werror: afo_target_warnings
   target_link_libraries(${t} PRIVATE afo_firmware afo_target_warnings)
 endforeach()
 

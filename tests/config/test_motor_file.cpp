@@ -100,8 +100,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "mechanics.viscous_fricton", "unknown key"},
         BadCase{"unknown units", "units = \"pu\"", "units = \"percent\"", "equivalent_circuit.units", "must be"},
         BadCase{"fractional pole pairs", "pole_pairs = 2", "pole_pairs = 2.5", "motor.pole_pairs", "integer"}),
-    [](const testing::TestParamInfo<BadCase>& info) {
-      std::string name = info.param.key;
+    [](const testing::TestParamInfo<BadCase>& param_info) {
+      std::string name = param_info.param.key;
       for (char& ch : name) if (ch == '.') ch = '_';
       return name;
     });
