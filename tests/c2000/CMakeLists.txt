@@ -1,8 +1,8 @@
 # hal/c2000 on the host: TI's cl2000 and C2000Ware are not available here, so the C2000 HAL, the
 # target main (all four build levels) and the ISR instantiation Drive<float>::on_pwm_interrupt
-# <C2000Hal> are compiled - never linked - as C++03 with -pedantic-errors and the target warning set
-# (-Werror) against
-# hal_c2000/driverlib_decl.h, a declaration-only header of the driverlib API the HAL uses.
+# <C2000Hal> are compiled - never linked - as C++03 with -pedantic-errors and the target warning
+# set (with -Werror) against hal_c2000/driverlib_decl.h, a declaration-only header of the
+# driverlib API the HAL uses.
 set(AFO_C2000_DIR ${CMAKE_SOURCE_DIR}/hal/c2000)
 foreach(level 1 2 3 4)
   set(t afo_c2000_host_check_level${level})
