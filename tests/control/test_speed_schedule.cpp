@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "../common/source_path.h"
 #include "control/speed_controller.h"
 #include "firmware/drive_params.h"
 #include "hal_host/scenario.h"
@@ -69,7 +70,7 @@ TEST(SpeedSchedule, CrossingTheBlendMovesNoOutput) {
 }
 
 TEST(SpeedSchedule, DriveParamsScaleTheGainsWithTheBandwidth) {
-  const afo::host::Scenario sc = afo::host::load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/paper_fig11_zero_speed_rs_mismatch.toml");
+  const afo::host::Scenario sc = afo::host::load_scenario(afo::test::source_path("scenarios/paper_fig11_zero_speed_rs_mismatch.toml"));
   const afo::fw::DriveConfig& c = sc.drive;
   ASSERT_GT(c.control.speed_bandwidth_low_speed, 0.0f);
   const afo::fw::DriveParams<float> p = afo::fw::make_drive_params<float>(c);

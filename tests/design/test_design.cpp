@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "../common/scratch_dir.h"
+#include "../common/source_path.h"
 #include "config/config_error.h"
 #include "design/analysis.h"
 #include "design/design_file.h"
@@ -312,12 +314,12 @@ TEST(DesignSensitivity, ContinuationStartsAtTrueSpeedAndLosesEquilibriumAtLowSpe
 }
 
 TEST(DesignFile, RepositoryDesignLoadsAndUnknownKeyIsRejected) {
-  const DesignSpec d = load_design_file(std::string(AFO_SOURCE_DIR) + "/designs/paper_250w.toml");
+  const DesignSpec d = load_design_file(afo::test::source_path("designs/paper_250w.toml"));
   EXPECT_NEAR(d.motor.rs, 38.0061, 1e-3);
-  const std::string bad = std::string(::testing::TempDir()) + "bad_design.toml";
+  const std::string bad = afo::test::scratch_file("afo_test_design_", "bad_design.toml");
   {
     std::ofstream f(bad);
-    f << "[design]\nmotor = \"" << AFO_SOURCE_DIR << "/motors/paper_250w.toml\"\n[observer]\nk = 1.5\nkk = 2\n";
+    f << "[design]\nmotor = \"" << afo::test::source_path("motors/paper_250w.toml") << "\"\n[observer]\nk = 1.5\nkk = 2\n";
   }
   try {
     load_design_file(bad);
@@ -328,7 +330,7 @@ TEST(DesignFile, RepositoryDesignLoadsAndUnknownKeyIsRejected) {
   }
   {
     std::ofstream f(bad);
-    f << "[design]\nmotor = \"" << AFO_SOURCE_DIR << "/motors/paper_250w.toml\"\n[observer]\ngain = \"big\"\n";
+    f << "[design]\nmotor = \"" << afo::test::source_path("motors/paper_250w.toml") << "\"\n[observer]\ngain = \"big\"\n";
   }
   try {
     load_design_file(bad);

@@ -12,9 +12,15 @@
 #include <cmath>
 #include <cstdio>
 
-#include "../hil/hil_test_util.h"
+#include "../common/scenario_file.h"
+#include "../common/trace_column.h"
+#include "hal_host/hil_simulation.h"
+#include "hal_host/scenario.h"
 
 namespace {
+
+const size_t kT = afo::test::column("t"), kOmegaM = afo::test::column("omega_m"),
+             kOmegaHatObs = afo::test::column("omega_hat_obs");
 
 // Mean of (omega_hat_obs - omega_m) over the last `window` seconds [rad/s mech].
 double bias(int order, double speed, double iq, double id, double duration = 4.0, double window = 1.5) {
@@ -40,8 +46,8 @@ order = )" + std::to_string(order) + "\n";
   double sum = 0.0;
   long n = 0;
   sim.run(nullptr, [&](const std::vector<double>& r) {
-    if (r[0] > duration - window) {
-      sum += r[20] - r[2];  // omega_hat_obs - omega_m
+    if (r[kT] > duration - window) {
+      sum += r[kOmegaHatObs] - r[kOmegaM];
       ++n;
     }
   });
@@ -91,8 +97,8 @@ order = )") + std::to_string(order) + "\n";
   double sum = 0.0;
   long n = 0;
   sim.run(nullptr, [&](const std::vector<double>& r) {
-    if (r[0] > 2.0) {
-      sum += r[20] - r[2];
+    if (r[kT] > 2.0) {
+      sum += r[kOmegaHatObs] - r[kOmegaM];
       ++n;
     }
   });

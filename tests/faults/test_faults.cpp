@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "../common/source_path.h"
 #include "config/config_error.h"
 #include "firmware/faults.h"
 #include "hal_host/hil_simulation.h"
@@ -19,7 +20,7 @@ namespace {
 using afo::host::HilSimulation;
 using afo::host::Scenario;
 
-std::string source_path(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + "/" + rel; }
+using afo::test::source_path;
 
 struct FaultRun {
   Scenario scenario;

@@ -8,13 +8,14 @@
 #include <deque>
 #include <vector>
 
+#include "../common/source_path.h"
 #include "firmware/faults.h"
 #include "hal_host/hil_simulation.h"
 #include "hal_host/scenario.h"
 
 namespace {
 
-std::string source_path(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + "/" + rel; }
+using afo::test::source_path;
 
 // A HAL over the closed loop's HostHal whose tick counter returns scripted values (three reads
 // per ISR: entry, after the step, exit); with an empty script it is HostHal's simulated clock.

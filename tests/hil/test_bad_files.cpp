@@ -8,9 +8,12 @@
 #include <fstream>
 #include <map>
 
+#include "../common/run_command.h"
+#include "../common/scenario_file.h"
 #include "config/config_error.h"
 #include "hal_host/fixed_point_check.h"
-#include "hil_test_util.h"
+#include "hal_host/hil_simulation.h"
+#include "hal_host/scenario.h"
 
 using afo::cfg::ConfigError;
 
@@ -35,14 +38,13 @@ int line_of(const std::string& file, const std::string& needle) {
 // scenario's path and sets `motor` to the motor file's.
 std::string scenario_with_edited_motor(const std::string& stem, const std::string& from, const std::string& to,
                                        std::string& motor) {
-  motor = testing::TempDir() + stem + "_motor.toml";
+  motor = afo::test::scratch_file("afo_scenarios_", stem + "_motor.toml");
   {
-    std::ifstream in(afo::test::source_path("motors/paper_250w.toml"));
-    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::string text = afo::test::read_file(afo::test::source_path("motors/paper_250w.toml"));
     text.replace(text.find(from), from.size(), to);
     std::ofstream(motor) << text;
   }
-  const std::string path = testing::TempDir() + stem + "_scenario.toml";
+  const std::string path = afo::test::scratch_file("afo_scenarios_", stem + "_scenario.toml");
   std::ofstream(path) << "[scenario]\nname = \"x\"\nmotor = \"" << motor << "\"\nduration = 1.0\n";
   return path;
 }
@@ -232,12 +234,9 @@ TEST(BadScenario, BadMotorFileReportsTheMotorFile) {
 
 TEST(BadScenario, HilProgramWritesNothingForABadFile) {
   auto path = afo::test::write_scenario("bad_for_cli", "sensored", 1.0, "[inverter]\nmodel = \"ideal\"\n");
-  const std::string out = testing::TempDir() + "cli_out_bad";
-  const std::string cmd = std::string(AFO_HIL_BIN) + " " + path + " --out " + out + " --no-plot 2> " + out + ".err";
-  int rc = std::system(cmd.c_str());
-  EXPECT_NE(rc, 0);
-  std::ifstream err(out + ".err");
-  std::string msg((std::istreambuf_iterator<char>(err)), {});
+  const std::string out = afo::test::scratch_file("afo_scenarios_", "cli_out_bad");
+  EXPECT_NE(afo::test::run_command(std::string(AFO_HIL_BIN) + " " + path + " --out " + out + " --no-plot 2> " + out + ".err"), 0);
+  const std::string msg = afo::test::read_file(out + ".err");
   EXPECT_NE(msg.find(path + ":"), std::string::npos) << msg;
   EXPECT_NE(msg.find("inverter.model"), std::string::npos) << msg;
   EXPECT_FALSE(std::ifstream(out + "/bad_for_cli.csv").good());

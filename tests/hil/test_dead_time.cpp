@@ -7,7 +7,9 @@
 #include <complex>
 #include <deque>
 
-#include "hil_test_util.h"
+#include "../common/scenario_file.h"
+#include "hal_host/hil_simulation.h"
+#include "hal_host/scenario.h"
 
 using afo::host::HilSimulation;
 using afo::host::load_scenario;

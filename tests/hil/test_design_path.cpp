@@ -7,16 +7,18 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "../common/run_command.h"
+#include "../common/scenario_file.h"
+#include "../common/scratch_dir.h"
 #include "config/config_error.h"
 #include "hal_host/scenario.h"
-#include "hil_test_util.h"
 
 TEST(DesignPath, EmittedGainsAreTheFirmwareDefaults) {
-  const std::string gains = testing::TempDir() + "emitted_gains.toml";
+  const std::string gains = afo::test::scratch_file("afo_scenarios_", "emitted_gains.toml");
   const std::string cmd = std::string(AFO_DESIGN_BIN) + " --design " + afo::test::source_path("designs/product_250w.toml") +
-                          " --out " + testing::TempDir() + "design_out --no-plots --quick --emit-config " + gains +
-                          " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+                          " --out " + afo::test::scratch_file("afo_scenarios_", "design_out") +
+                          " --no-plots --quick --emit-config " + gains + " > /dev/null 2>&1";
+  ASSERT_EQ(afo::test::run_command(cmd), 0) << cmd;
   const auto with_file = afo::host::load_scenario(
       afo::test::write_scenario("with_gains_file", "sensorless", 1.0, "[estimator]\ngains_file = \"" + gains + "\"\n"));
   const auto defaults = afo::host::load_scenario(afo::test::write_scenario("defaults", "sensorless", 1.0, ""));
@@ -30,7 +32,7 @@ TEST(DesignPath, EmittedGainsAreTheFirmwareDefaults) {
 }
 
 TEST(DesignPath, BadGainsFileNamesFileAndKey) {
-  const std::string gains = testing::TempDir() + "bad_gains_emitted.toml";
+  const std::string gains = afo::test::scratch_file("afo_scenarios_", "bad_gains_emitted.toml");
   std::ofstream(gains) << "[observer]\ngain = \"stabilised\"\nk = 1.0\nslip_margin = 46.5\n[speed_adaptation]\nkp = -3.0\nki = 3.0\n";
   try {
     afo::host::load_scenario(afo::test::write_scenario("bad_gains", "sensorless", 1.0, "[estimator]\ngains_file = \"" + gains + "\"\n"));

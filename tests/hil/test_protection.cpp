@@ -8,7 +8,9 @@
 #include <cmath>
 
 #include "firmware/faults.h"
-#include "hil_test_util.h"
+#include "../common/source_path.h"
+#include "hal_host/hil_simulation.h"
+#include "hal_host/scenario.h"
 
 TEST(Protection, StallTripsARunawayTheEstimatorCannotSee) {
   auto sc = afo::host::load_scenario(afo::test::source_path("scenarios/regen_15rads_rated_ideal.toml"));

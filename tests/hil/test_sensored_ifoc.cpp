@@ -7,7 +7,10 @@
 #include <cmath>
 #include <vector>
 
-#include "hil_test_util.h"
+#include "../common/scenario_file.h"
+#include "../common/trace_column.h"
+#include "hal_host/hil_simulation.h"
+#include "hal_host/scenario.h"
 
 using afo::host::HilSimulation;
 using afo::host::load_scenario;
@@ -19,7 +22,10 @@ struct Rows {
   void operator()(const std::vector<double>& r) { rows.push_back(r); }
 };
 
-enum Col { kT = 0, kRef = 1, kOmega = 2, kFault = 18, kState = 19, kPsiTrue = 26, kPsiRef = 28 };
+// Trace columns of the rows (docs/trace-columns.md).
+const size_t kT = afo::test::column("t"), kOmega = afo::test::column("omega_m"), kState = afo::test::column("state"),
+             kPsiTrue = afo::test::column("psi_r_true"), kPsiRef = afo::test::column("psi_r_ref"),
+             kIsq = afo::test::column("i_sq"), kVsd = afo::test::column("v_sd"), kVsq = afo::test::column("v_sq");
 
 }  // namespace
 
@@ -97,7 +103,7 @@ time = 0.4
   EXPECT_EQ(s.fault, 0);
   for (auto& r : rec.rows) {
     if (r[kT] > 1.5) {
-      worst_v = std::max(worst_v, std::hypot(r[12], r[13]));  // v_sd, v_sq
+      worst_v = std::max(worst_v, std::hypot(r[kVsd], r[kVsq]));
       flux_at_top = r[kPsiTrue];
       speed_at_top = r[kOmega];
     }
@@ -126,19 +132,19 @@ decimation = 1
   Rows rec;
   sim.run(nullptr, std::ref(rec));
   const double design = sc.drive.control.current_bandwidth;
-  // i_sq measured by the firmware (column 11); 63.2 % crossing after the step at 0.4 s. The
+  // i_sq measured by the firmware; 63.2 % crossing after the step at 0.4 s. The
   // reference changes in ISR k; the response is counted from that sample.
   double base = 0, t63 = -1;
   int nb = 0;
   for (auto& r : rec.rows)
-    if (r[kT] > 0.38 && r[kT] < 0.3999) base += r[11], ++nb;
+    if (r[kT] > 0.38 && r[kT] < 0.3999) base += r[kIsq], ++nb;
   base /= nb;
   const double level = base + 0.632 * (0.26 - base);
   for (size_t k = 1; k < rec.rows.size(); ++k) {
     const auto& a = rec.rows[k - 1];
     const auto& b = rec.rows[k];
-    if (b[kT] >= 0.4 && b[11] >= level) {  // linear interpolation between the two samples
-      t63 = a[kT] + (level - a[11]) / (b[11] - a[11]) * (b[kT] - a[kT]) - 0.4;
+    if (b[kT] >= 0.4 && b[kIsq] >= level) {  // linear interpolation between the two samples
+      t63 = a[kT] + (level - a[kIsq]) / (b[kIsq] - a[kIsq]) * (b[kT] - a[kT]) - 0.4;
       break;
     }
   }

@@ -2,19 +2,15 @@
 // Shared by the PIL test and afo-pil-bench: recording a scenario, running the replays, comparing.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
-#include <sys/wait.h>
 
+#include "../common/run_command.h"
 #include "hal_host/isr_recorder.h"
 #include "hal_host/scenario.h"
 
 namespace afo::pil_test {
 
-inline int run_command(const std::string& cmd) {
-  const int s = std::system(cmd.c_str());
-  return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-}
+using afo::test::run_command;
 
 // The Cortex-M4F image under QEMU: deterministic instruction-driven clock (-icount shift=10: one
 // instruction = 1024 ns of virtual time, about 25.6 SysTick ticks at the board's 25 MHz).

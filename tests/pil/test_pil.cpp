@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "../common/scratch_dir.h"
+#include "../common/source_path.h"
 #include "pil_util.h"
 
 namespace {
@@ -26,7 +27,7 @@ std::string temp(const std::string& name) { return afo::test::scratch_file("afo_
 class Pil : public testing::Test {
  protected:
   static void SetUpTestSuite() {
-    recording_ = new IsrRecording(afo::pil_test::record_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/default.toml", kSeconds));
+    recording_ = new IsrRecording(afo::pil_test::record_scenario(afo::test::source_path("scenarios/default.toml"), kSeconds));
     afo::host::write_recording(temp("in.bin"), *recording_);
     afo::host::write_outputs(temp("expected.bin"), recording_->outputs);
   }
@@ -115,7 +116,7 @@ TEST_F(Pil, CortexM4ReplayUnderQemuMatchesTheHostBuild) {
 TEST(PilPaperScenario, CortexM4ReplaysOfFig12AreBitIdentical) {
   const std::string qemu = AFO_QEMU_ARM;
   if (qemu.empty()) GTEST_SKIP() << "qemu-system-arm not found at configure time";
-  const std::string scenario = std::string(AFO_SOURCE_DIR) + "/scenarios/paper_fig12_reversal_3.toml";
+  const std::string scenario = afo::test::source_path("scenarios/paper_fig12_reversal_3.toml");
   const std::string dir = afo::test::scratch_dir("afo_pil_");
   struct Build { const char* name; std::string elf; bool fixed; };
   const Build builds[] = {{"float", AFO_PIL_M4_ELF, false}, {"Q24", AFO_PIL_M4_FIXED_ELF, true}};
@@ -199,7 +200,7 @@ class PilFixed : public testing::Test {
  protected:
   static void SetUpTestSuite() {
     recording_ = new IsrRecording(afo::pil_test::record_scenario<afo::host::FixedHilSimulation>(
-        std::string(AFO_SOURCE_DIR) + "/scenarios/default.toml", kSeconds));
+        afo::test::source_path("scenarios/default.toml"), kSeconds));
     afo::host::write_recording(temp("in_fixed.bin"), *recording_);
   }
   static void TearDownTestSuite() {

@@ -1,6 +1,8 @@
 #pragma once
 // The paper figures' acceptance limits ("must show", docs/results.md) per paper scenario, computed
 // from a trace with the documented definitions (10 ms means, steady segments from 1 s after each reference change).
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,21 @@ inline std::vector<Check> must_show(const std::string& name, bool ideal, const T
     out.push_back({"max |omega_hat - omega_m| over [4, 8]", win(4, 8, WindowExpr::abs_err_hat), ideal ? 0.3 : 1.0});
   }
   out.push_back({"first fault time (none = -1)", first_fault_time(raw), -1.0});
+  return out;
+}
+
+// One line per check, "NOT MET" where the value exceeds its limit; `all` tells whether every
+// check is met.
+inline std::string report(const std::vector<Check>& checks, bool& all) {
+  all = true;
+  std::string out;
+  for (const Check& k : checks) {
+    const bool ok = k.value <= k.limit + 1e-12 && !std::isnan(k.value);
+    all = all && ok;
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-55s %10.4g (limit %g)%s\n", k.what.c_str(), k.value, k.limit, ok ? "" : "  NOT MET");
+    out += line;
+  }
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <set>
 
+#include "../common/source_path.h"
 #include "hal_host/hil_simulation.h"
 #include "hal_host/scenario.h"
 #include "hal_host/trace_stats.h"
@@ -47,7 +48,7 @@ class FixedPoint : public testing::TestWithParam<Case> {};
 
 TEST_P(FixedPoint, MeetsMustShowAndStaysCloseToFloat) {
   const Case& c = GetParam();
-  const Scenario sc = load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/" + c.name() + ".toml");
+  const Scenario sc = load_scenario(afo::test::source_path("scenarios/" + c.name() + ".toml"));
   const Trace fx = run_scenario_trace(sc, nullptr, true);
   const Trace fl = run_scenario_trace(sc, nullptr, false);
   const Trace sfx = smooth_trace(fx, 0.01), sfl = smooth_trace(fl, 0.01);
@@ -73,14 +74,7 @@ TEST_P(FixedPoint, MeetsMustShowAndStaysCloseToFloat) {
     if (steady) worst_steady = std::max(worst_steady, d);
   }
   bool all = true;
-  std::string report;
-  for (const afo::test::Check& k : afo::test::must_show(c.base, c.ideal, fx)) {
-    const bool ok = k.value <= k.limit + 1e-12 && !std::isnan(k.value);
-    all = all && ok;
-    char line[200];
-    std::snprintf(line, sizeof line, "  %-55s %10.4g (limit %g)%s\n", k.what.c_str(), k.value, k.limit, ok ? "" : "  NOT MET");
-    report += line;
-  }
+  const std::string report = afo::test::report(afo::test::must_show(c.base, c.ideal, fx), all);
   std::printf("%s (fixed point): max |omega_hat fixed - float| = %.4f rad/s steady (bound %g), %.4f rad/s whole run "
               "(bound %g)\n%s",
               c.name().c_str(), worst_steady, steady_bound(c), worst, whole_bound(c), report.c_str());

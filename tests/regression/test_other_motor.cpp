@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "../common/source_path.h"
 #include "hal_host/hil_simulation.h"
 #include "hal_host/scenario.h"
 #include "hal_host/trace_stats.h"
@@ -13,7 +14,7 @@ using namespace afo::host;
 
 namespace {
 SegmentStats run(const std::string& name, double& fault_time) {
-  const Trace t = run_scenario_trace(load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/" + name + ".toml"));
+  const Trace t = run_scenario_trace(load_scenario(afo::test::source_path("scenarios/" + name + ".toml")));
   fault_time = first_fault_time(t);
   const SegmentStats s = segment_stats(smooth_trace(t, 0.01), 1.0);
   std::printf("%s: %d segments, worst mean |omega_hat - omega_m| %.4f, worst |mean omega_m - ref| %.4f, fault at %g\n",

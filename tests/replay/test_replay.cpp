@@ -21,7 +21,9 @@
 #include <string>
 #include <vector>
 
+#include "../common/run_command.h"
 #include "../common/scratch_dir.h"
+#include "../common/source_path.h"
 #include "config/config_error.h"
 #include "config/motor_params.h"
 #include "hal_host/estimator_replay.h"
@@ -32,10 +34,10 @@
 
 using namespace afo::host;
 using afo::cfg::ConfigError;
+using afo::test::source_path;
 
 namespace {
 
-std::string src(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + "/" + rel; }
 // Per process (ctest runs the cases of this file in parallel processes), removed at exit.
 std::string tmp(const std::string& name) { return afo::test::scratch_file("afo_replay_", name); }
 
@@ -50,7 +52,7 @@ struct Recorded {
 const Recorded& recorded() {
   static const Recorded r = [] {
     Recorded x;
-    x.sc = load_scenario(src(kScenario));
+    x.sc = load_scenario(source_path(kScenario));
     x.sc.duration = 4.0;
     x.sc.log_decimation = 1;
     x.path = tmp("fig12_full_rate.csv");
@@ -489,15 +491,9 @@ TEST(Replay, RejectsBadCellsAndGapsNamingLineAndColumn) {
 
 int run_tool(const std::string& args, std::string* output = nullptr) {
   const std::string log = tmp("tool_output.txt");
-  const std::string cmd = std::string(AFO_REPLAY_BIN) + " " + args + " > '" + log + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  if (output) {
-    std::ifstream f(log);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    *output = ss.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const int status = afo::test::run_command(std::string(AFO_REPLAY_BIN) + " " + args + " > '" + log + "' 2>&1");
+  if (output) *output = afo::test::read_file(log);
+  return status;
 }
 
 TEST(Replay, ToolRunsAndRejects) {
@@ -514,7 +510,7 @@ TEST(Replay, ToolRunsAndRejects) {
   }
   const std::string out = tmp("tool_out.csv");
   std::string text;
-  EXPECT_EQ(run_tool("'" + path + "' --motor '" + src("motors/paper_250w.toml") + "' --out '" + out + "' --from 0.8", &text), 0)
+  EXPECT_EQ(run_tool("'" + path + "' --motor '" + source_path("motors/paper_250w.toml") + "' --out '" + out + "' --from 0.8", &text), 0)
       << text;
   std::printf("%s", text.c_str());
   EXPECT_NE(text.find("max |omega_hat_replay - omega_m|"), std::string::npos) << text;
@@ -529,7 +525,7 @@ TEST(Replay, ToolRunsAndRejects) {
     std::ofstream f(bad);
     f << "t,i_a,i_b,i_c,v_alpha\n0,0,0,0,0\n0.0001,0,0,0,0\n0.0002,0,0,0,0\n";
   }
-  EXPECT_EQ(run_tool("'" + bad + "' --motor '" + src("motors/paper_250w.toml") + "'", &text), 2);
+  EXPECT_EQ(run_tool("'" + bad + "' --motor '" + source_path("motors/paper_250w.toml") + "'", &text), 2);
   EXPECT_NE(text.find(bad + ":1: missing column 'v_beta'"), std::string::npos) << text;
   // Neither --motor nor --scenario.
   EXPECT_EQ(run_tool("'" + path + "'", &text), 2) << text;
