@@ -3,7 +3,7 @@
 #   make test   the same set-up, then every test through CTest
 #   make bench  benchmarks (not part of make test)
 DEB_PACKAGES := cmake make g++ libeigen3-dev libsundials-dev libtomlplusplus-dev libcli11-dev \
-                libgtest-dev python3-matplotlib python3-numpy \
+                libgtest-dev zlib1g-dev python3-matplotlib python3-numpy \
                 gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm clang libclang-rt-14-dev
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 SHELL := /bin/bash
@@ -52,12 +52,16 @@ bench: build
 	./build/$(PRESET)/tests/pil/afo-pil-bench scenarios/default.toml
 	./build/$(PRESET)/tests/pil/afo-pil-bench --fixed
 
-# Re-record the committed regression traces (tests/traces/), after an intended change: the diff
-# of those files is then part of the review.
+# Re-record the committed regression traces (tests/traces/NAME.csv.gz: 1 ms rows, the regression
+# columns, gzip; docs/trace-columns.md), after an intended change: the change of those files is
+# then part of the review (afodrive-trace compare OLD NEW shows where they differ).
 update-traces: build
-	@for f in scenarios/paper_*.toml scenarios/regen_*.toml scenarios/slow_*.toml; do \
+	@tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && \
+	for f in scenarios/paper_*.toml scenarios/regen_*.toml scenarios/slow_*.toml; do \
 	  [ -f "$$f" ] || continue; n=$$(basename $$f .toml); \
-	  ./build/$(PRESET)/tools/afodrive-hil $$f --trace tests/traces/$$n.csv --fixed-columns --no-plot --decimation 10 > /dev/null && echo "recorded tests/traces/$$n.csv"; \
+	  ./build/$(PRESET)/tools/afodrive-hil $$f --trace $$tmp/$$n.csv --fixed-columns --no-plot --decimation 10 > /dev/null && \
+	  ./build/$(PRESET)/tools/afodrive-trace pack $$tmp/$$n.csv tests/traces/$$n.csv.gz > /dev/null && \
+	  echo "recorded tests/traces/$$n.csv.gz" || exit 1; \
 	done
 
 clean:

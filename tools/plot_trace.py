@@ -1,9 +1,13 @@
 #!/usr/bin/python3
 """Plot an afodrive trace the way the paper shows its results: reference, actual and estimated
 speed; torque; currents; stator resistance. Needs Debian's python3-matplotlib (/usr/bin/python3).
+A trace may be plain CSV or gzip-compressed (the regression traces, tests/traces/NAME.csv.gz,
+which carry fewer columns: what a trace lacks is not drawn).
 usage: plot_trace.py TRACE.csv OUT.png [--title T] [--overlay OTHER.csv]"""
 import argparse
 import csv
+import gzip
+import io
 import math
 
 import matplotlib
@@ -11,8 +15,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 
+def open_text(path):
+    """The file as text, decompressed if it starts with the gzip magic bytes."""
+    with open(path, "rb") as f:
+        compressed = f.read(2) == b"\x1f\x8b"
+    if compressed:
+        return io.TextIOWrapper(gzip.open(path, "rb"), newline="")
+    return open(path, newline="")
+
+
 def load(path):
-    with open(path, newline="") as f:
+    with open_text(path) as f:
         r = csv.reader(f)
         head = [h.strip() for h in next(r)]
         cols = {h: [] for h in head}
@@ -53,7 +66,8 @@ def main():
     ax[1].legend(loc="best", fontsize=8)
     ax[2].plot(t, c["i_sd"], "g", lw=0.8, label="i_sd")
     ax[2].plot(t, c["i_sq"], "r", lw=0.8, label="i_sq")
-    ax[2].plot(t, c["i_a"], color="0.6", lw=0.4, label="i_a")
+    if "i_a" in c:
+        ax[2].plot(t, c["i_a"], color="0.6", lw=0.4, label="i_a")
     ax[2].set_ylabel("current [A]")
     ax[2].legend(loc="best", fontsize=8)
     ax[3].plot(t, c["rs_true"], "k--", lw=1, label="Rs true")

@@ -2,4 +2,5 @@
 # This is the only place where firmware and plant meet.
 add_library(afo_hal_host STATIC src/host_hal.cpp src/hil_simulation.cpp src/scenario.cpp src/trace.cpp src/trace_stats.cpp src/trace_compare.cpp src/estimator_replay.cpp src/fixed_point_check.cpp)
 target_include_directories(afo_hal_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(afo_hal_host PUBLIC afo_firmware afo_plant afo_config PRIVATE afo_warnings)
+find_package(ZLIB REQUIRED)  # compressed traces (trace.cpp)
+target_link_libraries(afo_hal_host PUBLIC afo_firmware afo_plant afo_config PRIVATE ZLIB::ZLIB afo_warnings)

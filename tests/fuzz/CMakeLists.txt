@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 get_filename_component(AFO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 find_package(tomlplusplus REQUIRED)
+find_package(ZLIB REQUIRED)  # trace.cpp reads compressed traces
 set(AFO_PARSER_SOURCES
   ${AFO_ROOT}/config/src/toml_reader.cpp ${AFO_ROOT}/config/src/motor_file.cpp
   ${AFO_ROOT}/hal/host/src/scenario.cpp ${AFO_ROOT}/hal/host/src/trace.cpp
@@ -19,5 +20,5 @@ foreach(kind MOTOR SCENARIO TRACE)
     ${AFO_ROOT}/control/include ${AFO_ROOT}/numeric/include ${AFO_ROOT}/hal/include)
   target_compile_options(fuzz_${name} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_${name} PRIVATE tomlplusplus::tomlplusplus)
+  target_link_libraries(fuzz_${name} PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB)
 endforeach()

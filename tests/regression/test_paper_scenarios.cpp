@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "../common/regression_trace.h"
+#include "../common/source_path.h"
 #include "hal_host/hil_simulation.h"
 #include "hal_host/scenario.h"
 #include "hal_host/trace.h"
@@ -22,13 +24,10 @@
 #include "must_show.h"
 
 using namespace afo::host;
-using afo::test::Check;
 using afo::test::must_show;
+using afo::test::source_path;
 
 namespace {
-
-std::string path(const std::string& rel) { return std::string(AFO_SOURCE_DIR) + "/" + rel; }
-
 
 // Scenarios whose must-show figures are not met yet (measured figures in docs/results.md).
 // Empty since the low-speed speed-loop bandwidth made Fig. 11 meet its column; kept so that a
@@ -45,24 +44,16 @@ class PaperScenario : public testing::TestWithParam<Case> {};
 
 TEST_P(PaperScenario, MustShowAndMatchesCommittedTrace) {
   const Case& c = GetParam();
-  const Scenario sc = load_scenario(path("scenarios/" + c.name() + ".toml"));
+  const Scenario sc = load_scenario(source_path("scenarios/" + c.name() + ".toml"));
   const Trace run = run_scenario_trace(sc);
 
   // 2. regression against the committed trace (all scenarios, including known shortfalls).
-  const Trace ref = read_trace(path("tests/traces/" + c.name() + ".csv"));
-  const CompareResult cmp = compare_traces(ref, run, default_compare_options());
+  const CompareResult cmp = afo::test::compare_with_committed(c.name(), run);
   EXPECT_TRUE(cmp.ok) << c.name() << ": " << cmp.message();
 
   // 1. must show.
   bool all = true;
-  std::string report;
-  for (const Check& k : must_show(c.base, c.ideal, run)) {
-    const bool ok = k.value <= k.limit + 1e-12 && !std::isnan(k.value);
-    all = all && ok;
-    char line[256];
-    std::snprintf(line, sizeof line, "  %-55s %10.4g (limit %g)%s\n", k.what.c_str(), k.value, k.limit, ok ? "" : "  NOT MET");
-    report += line;
-  }
+  const std::string report = afo::test::report(must_show(c.base, c.ideal, run), all);
   std::printf("%s\n%s", c.name().c_str(), report.c_str());
   RecordProperty("must_show", report);
   if (kKnownShortfalls.count(c.name())) {
@@ -92,11 +83,9 @@ struct Mutation {
 class RegressionTeeth : public testing::TestWithParam<Mutation> {};
 
 TEST_P(RegressionTeeth, MutatedEstimatorLeavesTheBands) {
-  Scenario sc = load_scenario(path("scenarios/paper_fig12_reversal_3_ideal.toml"));
+  Scenario sc = load_scenario(source_path("scenarios/paper_fig12_reversal_3_ideal.toml"));
   GetParam().apply(sc.drive);
-  const CompareResult cmp =
-      compare_traces(read_trace(path("tests/traces/paper_fig12_reversal_3_ideal.csv")), run_scenario_trace(sc),
-                     default_compare_options());
+  const CompareResult cmp = afo::test::compare_with_committed("paper_fig12_reversal_3_ideal", run_scenario_trace(sc));
   std::printf("%s: %s\n", GetParam().name, cmp.message().c_str());
   EXPECT_FALSE(cmp.ok) << GetParam().name << " was not detected";
 }

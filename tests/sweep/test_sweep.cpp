@@ -1,16 +1,15 @@
 // afodrive-sweep and the regeneration scenarios (docs/sweep.md).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
 
+#include "../common/regression_trace.h"
+#include "../common/run_command.h"
+#include "../common/scratch_dir.h"
+#include "../common/source_path.h"
 #include "hal_host/hil_simulation.h"
 #include "hal_host/scenario.h"
 #include "hal_host/trace.h"
@@ -19,23 +18,16 @@
 
 namespace {
 
-const std::string kSrc = AFO_SOURCE_DIR;
-const std::string kBase = kSrc + "/scenarios/regen_8rads_50pct_ideal.toml";
+const std::string kBase = afo::test::source_path("scenarios/regen_8rads_50pct_ideal.toml");
 
 afo::sweep::SweepSpec small_spec() {
   // 2 speeds x 2 loads, one point in the regenerating band (+8 rad/s, -0.75 N m)
   return afo::sweep::make_spec(kBase, "-8:8:2", "-0.75:0.75:2", 1.5, 1.0, "", -1.0);
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::filesystem::path temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("afo_test_sweep_" + name + "_" + std::to_string(::getpid()));
+// A directory of the process's scratch space (removed at exit).
+std::filesystem::path scratch_subdir(const std::string& name) {
+  const std::filesystem::path d = afo::test::scratch_file("afo_test_sweep_", name);
   std::filesystem::create_directories(d);
   return d;
 }
@@ -108,20 +100,20 @@ TEST(Sweep, ParallelEqualsOneByOne) {
 
 // 2 shards merged are byte for byte the file of a single run (through the program).
 TEST(Sweep, ShardsMergeToTheSingleRun) {
-  const auto d = temp_dir("shards");
+  const auto d = scratch_subdir("shards");
   const std::string bin = AFO_SWEEP_BIN;
   const std::string common = " --scenario '" + kBase + "' --speeds -8:8:2 --loads -0.75:0.75:2 --duration 1.5 --settle 1 --no-plot";
-  auto run = [&](const std::string& args) { return std::system((bin + args + " > /dev/null 2>&1").c_str()); };
+  auto run = [&](const std::string& args) { return afo::test::run_command(bin + args + " > /dev/null 2>&1"); };
   ASSERT_EQ(run(common + " --out " + (d / "all.csv").string()), 0);
   ASSERT_EQ(run(common + " --jobs 1 --shard 0/2 --out " + (d / "s0.csv").string()), 0);
   ASSERT_EQ(run(common + " --jobs 1 --shard 1/2 --out " + (d / "s1.csv").string()), 0);
   // shard files in either order
   ASSERT_EQ(run(" merge --no-plot " + (d / "merged.csv").string() + " " + (d / "s1.csv").string() + " " + (d / "s0.csv").string()), 0);
-  const std::string all = slurp((d / "all.csv").string());
+  const std::string all = afo::test::read_file((d / "all.csv").string());
   EXPECT_FALSE(all.empty());
-  EXPECT_EQ(slurp((d / "merged.csv").string()), all);
+  EXPECT_EQ(afo::test::read_file((d / "merged.csv").string()), all);
   // shard 0 holds cases 0 and 2
-  const std::string s0 = slurp((d / "s0.csv").string());
+  const std::string s0 = afo::test::read_file((d / "s0.csv").string());
   EXPECT_NE(s0.find("\n0,"), std::string::npos);
   EXPECT_NE(s0.find("\n2,"), std::string::npos);
   EXPECT_EQ(s0.find("\n1,"), std::string::npos);
@@ -134,15 +126,11 @@ TEST(Sweep, ShardsMergeToTheSingleRun) {
   ASSERT_EQ(run(" --scenario '" + kBase + "' --speeds -8:8:2 --loads -0.75:0.75:2 --duration 1.6 --settle 1 --no-plot --shard 1/2 --out " +
                 (d / "other.csv").string()), 0);
   EXPECT_THROW(afo::sweep::merge_csv({(d / "s0.csv").string(), (d / "other.csv").string()}), std::runtime_error);
-  std::filesystem::remove_all(d);
 }
 
 TEST(Sweep, BadArgumentsExit2) {
   const std::string bin = AFO_SWEEP_BIN;
-  auto code = [&](const std::string& args) {
-    const int s = std::system((bin + args + " > /dev/null 2>&1").c_str());
-    return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  };
+  auto code = [&](const std::string& args) { return afo::test::run_command(bin + args + " > /dev/null 2>&1"); };
   EXPECT_EQ(code(" --scenario '" + kBase + "' --speeds 1:2 --loads 0"), 2);
   EXPECT_EQ(code(" --scenario '" + kBase + "' --speeds 1 --loads 0 --shard 2/2"), 2);
   EXPECT_EQ(code(" --scenario /nonexistent.toml --speeds 1 --loads 0"), 2);
@@ -155,19 +143,9 @@ namespace {
 // gain_design < 0: the scenario's own (the product's stabilised gain); else the est::ObserverGainDesign
 // to run with. The regeneration scenarios trace at full rate ([log] decimation = 1).
 afo::host::Trace run_scenario(const std::string& name, int gain_design = -1) {
-  const auto d = temp_dir(name);
-  const std::string path = (d / (name + ".csv")).string();
-  {
-    afo::host::Scenario s = afo::host::load_scenario(kSrc + "/scenarios/" + name + ".toml");
-    if (gain_design >= 0) s.drive.estimator.gain_design = static_cast<int16_t>(gain_design);
-    afo::host::TraceWriter tw(path, afo::host::trace_columns());
-    afo::host::HilSimulation sim(s);
-    sim.run(&tw);
-    tw.close();
-  }
-  afo::host::Trace t = afo::host::read_trace(path);
-  std::filesystem::remove_all(d);
-  return t;
+  afo::host::Scenario s = afo::host::load_scenario(afo::test::source_path("scenarios/" + name + ".toml"));
+  if (gain_design >= 0) s.drive.estimator.gain_design = static_cast<int16_t>(gain_design);
+  return afo::host::run_scenario_trace(s);
 }
 }  // namespace
 
@@ -187,6 +165,8 @@ TEST_P(RegenMustShow, ProductDesign) {
   ASSERT_EQ(seg.segments, 1);
   EXPECT_LE(seg.worst_track, 0.5);
   EXPECT_LT(afo::host::first_fault_time(raw), 0.0);
+  const afo::host::CompareResult cmp = afo::test::compare_with_committed(GetParam(), raw);
+  EXPECT_TRUE(cmp.ok) << GetParam() << " against tests/traces: " << cmp.message();
 }
 INSTANTIATE_TEST_SUITE_P(Scenarios, RegenMustShow,
                          ::testing::Values("regen_8rads_50pct_ideal", "regen_8rads_50pct", "regen_15rads_rated_ideal",
@@ -209,6 +189,8 @@ TEST_P(SlowReversal, MustShow) {
   // the run really passes through zero stator frequency in generation (speed below -9.7 rad/s)
   const auto& wm = raw.col("omega_m");
   EXPECT_LT(*std::min_element(wm.begin(), wm.end()), -25.0);
+  const afo::host::CompareResult cmp = afo::test::compare_with_committed(GetParam(), raw);
+  EXPECT_TRUE(cmp.ok) << GetParam() << " against tests/traces: " << cmp.message();
 }
 INSTANTIATE_TEST_SUITE_P(Variants, SlowReversal, ::testing::Values("slow_reversal_rated_ideal", "slow_reversal_rated"));
 

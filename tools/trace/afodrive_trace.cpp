@@ -4,8 +4,10 @@
 //   afodrive-trace check TRACE window T0 T1 EXPR OP LIMIT     EXPR: abs_err_hat abs_track abs_omega rs_rel_err
 //   afodrive-trace check TRACE nofault
 //   afodrive-trace check TRACE above T0 T1 LIMIT MAX_SECONDS  time with |omega_hat - omega_m| > LIMIT
-//   afodrive-trace compare REFERENCE RUN [--plot OUT.png]    regression bands (docs/architecture.md)
-// Exit code 0 when the check holds, 1 when it does not, 2 for bad input.
+//   afodrive-trace compare REFERENCE RUN [--plot OUT.png]    regression bands (docs/trace-columns.md)
+//   afodrive-trace pack TRACE OUT                              the regression-trace columns of TRACE to OUT
+// Every TRACE may be plain CSV or gzip-compressed (NAME.csv.gz, the committed regression traces).
+// Exit code 0 when the check holds, 1 when it does not, 2 for bad input, 3 when OUT cannot be written.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -27,14 +29,39 @@ int main(int argc, char** argv) {
   std::vector<std::string> args;
   auto* check = app.add_subcommand("check", "evaluate one statistic against its limit");
   check->add_option("--smooth", smooth, "moving-mean window [s], 0 = none");
-  check->add_option("trace", path, "trace CSV")->required();
+  check->add_option("trace", path, "trace (CSV, plain or gzip-compressed)")->required();
   check->add_option("args", args, "check and its arguments")->required();
   std::string ref_path, run_path, plot_path;
   auto* compare = app.add_subcommand("compare", "compare a run with a reference trace within tolerance bands");
-  compare->add_option("reference", ref_path, "reference trace (e.g. tests/traces/NAME.csv)")->required();
+  compare->add_option("reference", ref_path, "reference trace (e.g. tests/traces/NAME.csv.gz)")->required();
   compare->add_option("run", run_path, "trace to check")->required();
   compare->add_option("--plot", plot_path, "also plot the run over the reference (PNG)");
+  std::string pack_in, pack_out;
+  auto* pack = app.add_subcommand(
+      "pack", "write the regression-trace columns of a trace, gzip-compressed when OUT ends in .gz (docs/trace-columns.md)");
+  pack->add_option("trace", pack_in, "trace to read (plain or compressed)")->required();
+  pack->add_option("out", pack_out, "file to write, e.g. tests/traces/NAME.csv.gz")->required();
   CLI11_PARSE(app, argc, argv);
+
+  if (pack->parsed()) {
+    Trace t;
+    try {
+      t = read_trace(pack_in);
+      for (const std::string& name : regression_trace_columns())
+        if (!t.has(name)) throw afo::cfg::ConfigError(pack_in, 1, name, "missing column (a regression trace keeps it)");
+    } catch (const afo::cfg::ConfigError& e) {
+      std::cerr << "afodrive-trace: " << e.what() << "\n";
+      return 2;
+    }
+    try {
+      write_trace(t, regression_trace_columns(), pack_out);
+    } catch (const std::exception& e) {
+      std::cerr << "afodrive-trace: " << e.what() << "\n";
+      return 3;
+    }
+    std::printf("%s: %zu rows, %zu columns\n", pack_out.c_str(), t.rows(), regression_trace_columns().size());
+    return 0;
+  }
 
   if (compare->parsed()) {
     try {

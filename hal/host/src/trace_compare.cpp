@@ -15,6 +15,18 @@ CompareOptions default_compare_options() {
   return o;
 }
 
+std::vector<std::string> regression_trace_columns() {
+  const CompareOptions o = default_compare_options();
+  auto kept = [&](const std::string& name) {
+    if (name == "t" || name == "omega_ref" || name == "torque_load" || name == "rs_true") return true;
+    return std::any_of(o.bands.begin(), o.bands.end(), [&](const SignalBand& b) { return b.column == name; });
+  };
+  std::vector<std::string> out;
+  for (const std::string& name : trace_columns())
+    if (kept(name)) out.push_back(name);
+  return out;
+}
+
 std::string CompareResult::message() const {
   if (ok) return "traces agree within their bands";
   char buf[256];

@@ -20,8 +20,13 @@ struct CompareOptions {
   double time_shift = 2e-3;  // [s]
 };
 
-// The bands used for the committed paper-scenario traces (docs/architecture.md).
+// The bands used for the committed regression traces (docs/trace-columns.md).
 CompareOptions default_compare_options();
+
+// The columns a committed regression trace keeps (tests/traces/*.csv.gz, docs/trace-columns.md):
+// t, every column of the default bands, and omega_ref, torque_load and rs_true for the plots,
+// in the order of trace_columns().
+std::vector<std::string> regression_trace_columns();
 
 struct CompareResult {
   bool ok = true;
