@@ -19,7 +19,7 @@ if(AFO_HOST_TOOLS)
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+  find_package(SUNDIALS 6 REQUIRED COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
   find_package(tomlplusplus REQUIRED)
   find_package(CLI11 REQUIRED)
   find_package(GTest REQUIRED)
@@ -39,6 +39,7 @@ include(AfoTarget)            # target-only parts (hal/cortex_m with the arm-non
 if(AFO_HOST_TOOLS)
   add_subdirectory(config)      # TOML motor/scenario/design files -> typed structs, with file:line:key errors
   add_subdirectory(plant_sim)   # SUNDIALS plant: machine, inverter, sensors, load (never sees firmware)
+  add_subdirectory(estimator/research)  # research options of the observer, for the host tools' studies
   add_subdirectory(hal/host)    # binds firmware to plant_sim
   add_subdirectory(estimator/design)  # afodrive-design: observer gains, G(s), Routh-Hurwitz (Eigen, double)
   add_subdirectory(tools)       # afodrive-hil, trace tools

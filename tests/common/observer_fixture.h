@@ -4,7 +4,8 @@
 // I_b = 5 A, V_b = 800 V / sqrt(3), omega_b = 2 pi 50 rad/s electrical, psi_b = V_b / omega_b),
 // the product's estimator settings (stabilised gain, decoupled Rs law, speed-adaptation gains
 // 300 / 30000 rad/s per A/Wb, Rs gain 5 1/s), and the steady state of the machine model that
-// the observer is fed with. Needs only estimator/ and numeric/.
+// the observer is fed with. Needs only estimator/ and numeric/ (and estimator/research for the
+// alternative laws' tests).
 #include <complex>
 
 #include "estimator/adaptive_flux_observer.h"
@@ -47,32 +48,29 @@ inline est::ObserverModel<float> per_unit_model() { return est::make_observer_mo
 // Per unit of the electrical base speed, from rad/s mechanical.
 inline float speed_pu(double omega_mech) { return static_cast<float>(omega_mech * kPolePairs / kSpeedBase); }
 
+// Slip margin of the product, S = m slip_max at 2 x rated torque and 0.85 Wb [rad/s electrical].
+inline double product_slip_margin() { return 1.2 * kRr * 3.0 / (1.5 * kPolePairs * 0.85 * 0.85); }
+
 // The product's estimator settings in per unit and per step (as make_drive_params derives them).
-inline est::ObserverParams<float> observer_params(est::ObserverGainDesign design = est::kGainStabilised,
-                                                  est::RsAdaptationLaw law = est::kRsLawDecoupled) {
+inline est::ObserverParams<float> observer_params() {
   est::ObserverParams<float> p;
   p.model = per_unit_model();
-  p.gain_design = design;
   p.pole_factor = 1.0f;
-  // m * slip_max * h, slip_max = Rr T_lim / (1.5 p_p lam^2) at 2 x 1.5 N m and 0.85 Wb.
-  p.slip_margin_step = static_cast<float>(1.2 * kRr * 3.0 / (1.5 * kPolePairs * 0.85 * 0.85) * kStep);
-  p.order = 3;
+  p.slip_margin_step = static_cast<float>(product_slip_margin() * kStep);
   const double speed_gain_scale = kCurrentBase / (kFluxBase * kSpeedBase);
   p.speed.kp = static_cast<float>(300.0 * speed_gain_scale);
   p.speed.ki_step = static_cast<float>(30000.0 * speed_gain_scale * kStep);
   p.speed.min_flux_sq = static_cast<float>((0.2 * 0.85 / kFluxBase) * (0.2 * 0.85 / kFluxBase));
   p.speed.max_speed = speed_pu(1.5 * 300.0);
-  p.rs.law = law;
   p.rs.min_sin_angle = 0.1f;
   p.rs.kp = 0.0f;
-  p.rs.ki_step = static_cast<float>((law == est::kRsLawDecoupled ? 5.0 : 200.0 * kCurrentBase / kVoltageBase) * kStep);
+  p.rs.ki_step = static_cast<float>(5.0 * kStep);
   p.rs.rs_min = 0.5f * p.model.rs_nominal;
   p.rs.rs_max = 2.0f * p.model.rs_nominal;
   const double i_rated_torque = 1.5 / (1.5 * kPolePairs * (kLm / kLr) * 0.85);  // [A]
   p.rs.min_torque_current = static_cast<float>(0.1 * i_rated_torque / kCurrentBase);
   p.rs.min_stator_frequency = static_cast<float>(1.0 / kSpeedBase);
   const double i_mag = 0.85 / kLm / kCurrentBase;
-  p.rs.min_current_sq = static_cast<float>(0.01 * i_mag * i_mag);
   p.rs.max_speed_change = static_cast<float>(20.0 * kPolePairs / kSpeedBase * kStep);
   p.rs.change_filter = static_cast<float>(kStep / 0.02);
   p.max_flux_sq = static_cast<float>((3.0 * 0.85 / kFluxBase) * (3.0 * 0.85 / kFluxBase));

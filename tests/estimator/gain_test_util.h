@@ -8,6 +8,7 @@
 #include <complex>
 
 #include "../common/observer_fixture.h"
+#include "estimator/observer_gain.h"
 
 namespace afo::test {
 
@@ -32,10 +33,10 @@ inline Matrix2 observer_matrix(const est::ObserverModel<float>& m, double rs, do
   return f;
 }
 
-inline est::ObserverGain<float> gain(const est::ObserverModel<float>& m, est::ObserverGainDesign design, double k,
-                                     double slip_margin, double w_r) {
-  const est::ObserverGainPlan<float> plan = est::plan_observer_gain(m, m.rs_nominal, design, static_cast<float>(k),
-                                                                     static_cast<float>(slip_margin));
+// The product's (stabilised) gain at pole factor k, slip margin S and rotor speed w_r.
+inline est::ObserverGain<float> product_gain(const est::ObserverModel<float>& m, double k, double slip_margin, double w_r) {
+  const est::ObserverGainPlan<float> plan =
+      est::plan_observer_gain(m, m.rs_nominal, static_cast<float>(k), static_cast<float>(slip_margin));
   return est::observer_gain(plan, static_cast<float>(w_r));
 }
 
@@ -55,8 +56,5 @@ inline cd det_sync(const Matrix2& f, double w_e) {
   const cd jw(0, w_e);
   return (f.f11 - jw) * (f.f22 - jw) - f.f12 * f.f21;
 }
-
-// Slip margin of the product, S = m slip_max at 2 x rated torque [rad/s electrical].
-inline double product_slip_margin() { return 1.2 * kRr * 3.0 / (1.5 * kPolePairs * 0.85 * 0.85); }
 
 }  // namespace afo::test

@@ -27,6 +27,31 @@ TEST(ObserverModel, ContinuousCoefficientsOfThePaperMotor) {
   EXPECT_NEAR(m.inv_n * m.n, 1.0, 1e-7);
 }
 
+// Every coefficient against section 1 written out in double, for a motor whose stator and rotor
+// inductances differ (the paper motor has Ls = Lr, where some wrong formulas agree).
+TEST(ObserverModel, CoefficientsOfSectionOneForUnequalInductances) {
+  afo::est::MotorModelParams<float> p;
+  p.rs = 2.1f;
+  p.rr = 1.7f;
+  p.ls = 0.205f;
+  p.lr = 0.212f;
+  p.lm = 0.196f;
+  p.current_base = p.flux_base = p.voltage_base = p.speed_base = 1.0f;
+  const afo::est::ObserverModel<float> m = afo::est::make_observer_model(p, 1.0f);
+  const double rs = 2.1, rr = 1.7, ls = 0.205, lr = 0.212, lm = 0.196;
+  const double l_sigma = ls - lm * lm / lr, t_r = lr / rr, sigma = 1.0 - lm * lm / (ls * lr), n = lm / (lr * l_sigma);
+  auto near = [](double a, double b) { return std::fabs(a - b) <= 2e-6 * std::fabs(b); };
+  EXPECT_PRED2(near, m.rs_to_gamma * m.rs_nominal, rs / l_sigma);
+  EXPECT_PRED2(near, m.r_r, lm * lm * rr / (lr * lr * l_sigma));
+  EXPECT_PRED2(near, m.n, n);
+  EXPECT_PRED2(near, m.a2, n / t_r);
+  EXPECT_PRED2(near, m.a4, lm / t_r);
+  EXPECT_PRED2(near, m.a5, -1.0 / t_r);
+  EXPECT_PRED2(near, m.b, 1.0 / l_sigma);
+  EXPECT_PRED2(near, m.inv_sigma_tr, 1.0 / (sigma * t_r));
+  EXPECT_PRED2(near, m.tr_over_h, t_r);
+}
+
 // i = I_b i', lam = psi_b lam', v = V_b v' and every rate times h: n' = n psi_b/I_b,
 // a4' = a4 I_b/psi_b, b' = b V_b/I_b; a1, a5 keep their values; Rs in per unit of Z_b.
 TEST(ObserverModel, PerUnitPerStepScaling) {

@@ -2,7 +2,7 @@
 // current error e = g_w dw + g_R dRs, g_w = u / D and g_R = v v_scale / D, the law's signal
 //   dRs_est = cross(u, D e) / (v_scale cross(u, v))
 // is exactly dRs, whatever the speed error dw; the PI drives it to zero, inside the gates and
-// the clamp. (The Popov law of eq. (35) is in test_alternative_laws.cpp.)
+// the clamp. (The Popov law of eq. (35), a research option, is in test_research_laws.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +17,6 @@ using afo::num::Complex;
 
 RsAdaptationParams<float> params() {
   RsAdaptationParams<float> p;
-  p.law = afo::est::kRsLawDecoupled;
   p.min_sin_angle = 0.1f;
   p.kp = 0.5f;
   p.ki_step = 0.01f;
@@ -64,7 +63,7 @@ TEST_P(DecoupledLaw, SignalIsTheRsErrorWhateverTheSpeedError) {
   const RsAdaptationParams<float> p = params();
   RsAdaptationState<float> s;
   afo::est::rs_adaptation_reset(s, 0.0f);
-  afo::est::rs_adaptation_step(p, s, error_for(c.g, c.dw, c.drs), Complex<float>(0.3f, 0.1f), true, 0.2f, 0.1f,
+  afo::est::rs_adaptation_step(p, s, error_for(c.g, c.dw, c.drs), true, 0.2f, 0.1f,
                                directions(c.g), 0.0f);
   ASSERT_TRUE(s.active);
   const float tol = 1e-5f * (std::abs(c.drs) + std::abs(c.dw));
@@ -100,7 +99,7 @@ TEST(DecoupledLaw, FreezesWhenUnidentifiableOrOutsideTheGates) {
     RsAdaptationState<float> s;
     afo::est::rs_adaptation_reset(s, 0.5f);
     s.estimate = 0.55f;  // a proportional part from the previous step
-    afo::est::rs_adaptation_step(p, s, error_for(gate.g, 0.0f, 0.05f), Complex<float>(0.3f, 0.1f), gate.enabled,
+    afo::est::rs_adaptation_step(p, s, error_for(gate.g, 0.0f, 0.05f), gate.enabled,
                                  gate.torque_current, gate.stator_frequency, directions(gate.g), gate.speed_change);
     EXPECT_FALSE(s.active) << gate.what;
     EXPECT_FLOAT_EQ(s.integral, 0.5f) << gate.what;
@@ -110,7 +109,7 @@ TEST(DecoupledLaw, FreezesWhenUnidentifiableOrOutsideTheGates) {
   // stator frequency count by magnitude).
   RsAdaptationState<float> s;
   afo::est::rs_adaptation_reset(s, 0.5f);
-  afo::est::rs_adaptation_step(p, s, error_for(good, 0.0f, 0.05f), Complex<float>(0.3f, 0.1f), true, -0.2f, -0.1f,
+  afo::est::rs_adaptation_step(p, s, error_for(good, 0.0f, 0.05f), true, -0.2f, -0.1f,
                                directions(good), 0.0f);
   EXPECT_TRUE(s.active);
 }
@@ -123,10 +122,10 @@ TEST(DecoupledLaw, SpeedChangeGateIsFiltered) {
   const Geometry g{{1.0f, 0.2f}, {0.1f, 0.9f}, {0.02f, -0.01f}, 16.0f};
   RsAdaptationState<float> s;
   afo::est::rs_adaptation_reset(s, 0.5f);
-  afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, 0.05f), Complex<float>(), true, 0.2f, 0.1f, directions(g), 5e-3f);
+  afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, 0.05f), true, 0.2f, 0.1f, directions(g), 5e-3f);
   EXPECT_TRUE(s.active);  // filtered change 5e-4
   for (int k = 0; k < 30; ++k)
-    afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, 0.05f), Complex<float>(), true, 0.2f, 0.1f, directions(g), 5e-3f);
+    afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, 0.05f), true, 0.2f, 0.1f, directions(g), 5e-3f);
   EXPECT_FALSE(s.active);
 }
 
@@ -139,15 +138,15 @@ TEST(DecoupledLaw, ClampAndAtLimit) {
   RsAdaptationState<float> s;
   afo::est::rs_adaptation_reset(s, 0.5f);
   for (int k = 0; k < 2000; ++k)
-    afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, 1.0f), Complex<float>(), true, 0.2f, 0.1f, directions(g), 0.0f);
+    afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, 1.0f), true, 0.2f, 0.1f, directions(g), 0.0f);
   EXPECT_FLOAT_EQ(s.integral, 0.8f);
   EXPECT_FLOAT_EQ(s.estimate, 0.8f);
   EXPECT_TRUE(s.at_limit);
   for (int k = 0; k < 4000; ++k)
-    afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, -1.0f), Complex<float>(), true, 0.2f, 0.1f, directions(g), 0.0f);
+    afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, -1.0f), true, 0.2f, 0.1f, directions(g), 0.0f);
   EXPECT_FLOAT_EQ(s.integral, 0.2f);
   EXPECT_TRUE(s.at_limit);
-  afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, 0.1f), Complex<float>(), true, 0.2f, 0.1f, directions(g), 0.0f);
+  afo::est::rs_adaptation_step(p, s, error_for(g, 0.0f, 0.1f), true, 0.2f, 0.1f, directions(g), 0.0f);
   EXPECT_FALSE(s.at_limit);
 }
 

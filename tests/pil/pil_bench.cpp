@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/source_path.h"
 #include "pil_util.h"
 
 namespace {
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
     std::printf("afo-pil-bench: skipped (needs arm-none-eabi-g++ and qemu-system-arm; image: '%s')\n", elf.c_str());
     return 0;
   }
-  const std::string scenario = argc > 1 ? argv[1] : std::string(AFO_SOURCE_DIR) + "/scenarios/paper_fig12_reversal_3.toml";
+  const std::string scenario = argc > 1 ? argv[1] : afo::test::source_path("scenarios/paper_fig12_reversal_3.toml");
   double seconds = argc > 2 ? std::atof(argv[2]) : afo::host::load_scenario(scenario).duration;
   const std::string dir = std::filesystem::temp_directory_path().string() + "/afo_pil_bench_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
