@@ -22,9 +22,8 @@ namespace {
 const size_t kT = afo::test::column("t"), kOmegaM = afo::test::column("omega_m"),
              kOmegaHatObs = afo::test::column("omega_hat_obs");
 
-// Mean of (omega_hat_obs - omega_m) over the last `window` seconds [rad/s mech].
-double bias(int order, double speed, double iq, double id, double duration = 4.0, double window = 1.5) {
-  const std::string body = std::string(R"(
+// The plant of both measurements: averaged inverter, ideal 16-bit sensors, tight integration.
+const std::string kAccuratePlant = R"(
 [inverter]
 model = "averaged"
 vdc = 537.0
@@ -33,9 +32,13 @@ ideal = true
 adc_bits = 16
 [integrator]
 rtol = 1e-8
-[mechanics]
+)";
+
+// Mean of (omega_hat_obs - omega_m) over the last `window` seconds [rad/s mech].
+double bias(int order, double speed, double iq, double id, double duration = 4.0, double window = 1.5) {
+  const std::string body = kAccuratePlant + R"([mechanics]
 imposed_speed = true
-initial_speed = )") + std::to_string(speed) + R"(
+initial_speed = )" + std::to_string(speed) + R"(
 [current_reference]
 id = { times = [0.0], values = [)" + std::to_string(id) + R"(] }
 iq = { times = [0.0], values = [)" + std::to_string(iq) + R"(] }
@@ -72,16 +75,7 @@ TEST(Discretisation, SpeedBiasAtTwoRadPerSecondHalfLoad) {
 // At the top speed (250 rad/s mechanical = 500 rad/s electrical, field weakened) the observer runs
 // beside the sensored loop, which brings the motor up a ramp so that the estimate can follow.
 double bias_top(int order) {
-  const std::string body = std::string(R"(
-[inverter]
-model = "averaged"
-vdc = 537.0
-[sensors]
-ideal = true
-adc_bits = 16
-[integrator]
-rtol = 1e-8
-[mechanics]
+  const std::string body = kAccuratePlant + R"([mechanics]
 brake_release = 0.4
 [speed_reference]
 interpolation = "linear"
@@ -91,7 +85,7 @@ values = [0.0, 0.0, 250.0, 250.0]
 kind = "constant"
 torque = 0.3
 [estimator]
-order = )") + std::to_string(order) + "\n";
+order = )" + std::to_string(order) + "\n";
   auto sc = afo::host::load_scenario(afo::test::write_scenario("disc_top_" + std::to_string(order), "sensored", 2.5, body));
   afo::host::HilSimulation sim(sc);
   double sum = 0.0;

@@ -111,24 +111,30 @@ struct PopovCase {
   float expected_eps;  // Re(e conj(i_hat)) / |i_hat|^2 with i_hat = (0.3, 0.4)
 };
 class PopovLaw : public testing::TestWithParam<PopovCase> {};
-TEST_P(PopovLaw, UpdateDirection) {
-  afo::est::RsAdaptationParams<float> p;
-  p.min_sin_angle = 0.1f;
-  p.kp = 0.0f;  // the decoupled law's gains: the Popov law brings its own
+
+// The gates open for the inputs used below (|i_q| 0.2, |omega_e| 0.1 pu, no acceleration), the
+// clamp out of the way; the decoupled law's own gains unused (the Popov law brings its own).
+afo::est::RsAdaptationParams<float> open_gates() {
+  afo::est::RsAdaptationParams<float> p = afo::test::observer_params().rs;
+  p.kp = 0.0f;
   p.ki_step = 0.0f;
   p.rs_min = -1.0f;
   p.rs_max = 1.0f;
-  p.min_torque_current = 0.05f;
-  p.min_stator_frequency = 0.01f;
-  p.max_speed_change = 1.0f;
-  p.change_filter = 0.5f;
+  return p;
+}
+research::PopovRsParams<float> popov_params(float kp, float ki_step) {
   research::PopovRsParams<float> popov;
-  popov.kp = 0.2f;
-  popov.ki_step = 0.01f;
+  popov.kp = kp;
+  popov.ki_step = ki_step;
   popov.min_current_sq = 0.01f;
+  return popov;
+}
+
+TEST_P(PopovLaw, UpdateDirection) {
   afo::est::RsAdaptationState<float> s;
   afo::est::rs_adaptation_reset(s, 0.0f);
-  research::popov_rs_step(p, popov, s, GetParam().e, Complex<float>(0.3f, 0.4f), true, 0.2f, 0.1f, 0.0f);
+  research::popov_rs_step(open_gates(), popov_params(0.2f, 0.01f), s, GetParam().e, Complex<float>(0.3f, 0.4f), true,
+                          0.2f, 0.1f, 0.0f);
   ASSERT_TRUE(s.active);
   EXPECT_NEAR(s.integral, -0.01f * GetParam().expected_eps, 1e-7f);
   EXPECT_NEAR(s.estimate, -0.21f * GetParam().expected_eps, 1e-6f);
@@ -141,17 +147,11 @@ INSTANTIATE_TEST_SUITE_P(Table, PopovLaw,
 
 // The normalisation floor: below min_current_sq the error is divided by the floor.
 TEST(PopovLawFloor, SmallCurrentUsesTheFloor) {
-  afo::est::RsAdaptationParams<float> p = afo::test::observer_params().rs;
-  p.rs_min = -1.0f;
-  p.rs_max = 1.0f;
-  research::PopovRsParams<float> popov;
-  popov.kp = 0.0f;
-  popov.ki_step = 1.0f;
-  popov.min_current_sq = 0.01f;
   afo::est::RsAdaptationState<float> s;
   afo::est::rs_adaptation_reset(s, 0.0f);
   // i_hat = (0.05, 0): |i_hat|^2 = 0.0025 below the floor 0.01; e = (0.001, 0): eps = 5e-5 / 0.01.
-  research::popov_rs_step(p, popov, s, Complex<float>(0.001f, 0.0f), Complex<float>(0.05f, 0.0f), true, 0.2f, 0.1f, 0.0f);
+  research::popov_rs_step(open_gates(), popov_params(0.0f, 1.0f), s, Complex<float>(0.001f, 0.0f),
+                          Complex<float>(0.05f, 0.0f), true, 0.2f, 0.1f, 0.0f);
   ASSERT_TRUE(s.active);
   EXPECT_NEAR(s.integral, -0.005f, 1e-7f);
 }
