@@ -103,7 +103,9 @@ int main(int argc, char** argv) {
   std::printf("trace         %s\n", trace_path.c_str());
 
   if (!no_plot) {
-    std::string png = trace_path.substr(0, trace_path.size() - 4) + ".png";
+    // NAME.csv or NAME.csv.gz (compressed, docs/trace-columns.md) -> NAME.png
+    const std::string stem = afo::host::is_compressed_trace_path(trace_path) ? trace_path.substr(0, trace_path.size() - 3) : trace_path;
+    std::string png = stem.substr(0, stem.size() - 4) + ".png";
     std::string cmd = "/usr/bin/python3 " + std::string(AFO_SOURCE_DIR) + "/tools/plot_trace.py '" + trace_path +
                       "' '" + png + "' --title '" + scenario.name + "'";
     if (std::system(cmd.c_str()) == 0) std::printf("plot          %s\n", png.c_str());
