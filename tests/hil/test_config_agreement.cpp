@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "../common/run_command.h"
+#include "../common/scenario_file.h"
 #include "config/config_error.h"
 #include "firmware/config_fields.h"
 #include "firmware/default_config.h"
@@ -18,7 +20,7 @@
 #include "hal_cortex_m/pil_format.h"
 #include "hal_host/drive_config_io.h"
 #include "hal_host/scenario.h"
-#include "hil_test_util.h"
+#include "hal_host/hil_simulation.h"
 
 namespace {
 
@@ -137,7 +139,7 @@ TEST(ConfigAgreement, PilFormatAndTomlCarryEveryFieldSeparately) {
     // (design tables), or is rejected as made for another motor or board.
     std::ostringstream toml;
     afo::host::write_drive_config(toml, changed);
-    const std::string path = testing::TempDir() + "one_field.toml";
+    const std::string path = afo::test::scratch_file("afo_scenarios_", "one_field.toml");
     std::ofstream(path) << toml.str();
     DriveConfig applied = base;
     const std::string name = fields(changed).v[static_cast<size_t>(i)].first;
@@ -164,11 +166,11 @@ TEST(ConfigAgreement, ScenarioDefaultIsTheTargetRule) {
 // naming it ([scenario] drive_config) runs exactly that. The product design file designs the
 // product configuration, so the emitted file equals the defaults.
 TEST(ConfigAgreement, EmittedConfigIsWhatTheFirmwareRuns) {
-  const std::string emitted = testing::TempDir() + "emitted_config.toml";
+  const std::string emitted = afo::test::scratch_file("afo_scenarios_", "emitted_config.toml");
   const std::string cmd = std::string(AFO_DESIGN_BIN) + " --design " + afo::test::source_path("designs/product_250w.toml") +
-                          " --out " + testing::TempDir() + "design_out --no-plots --quick --emit-config " + emitted +
-                          " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+                          " --out " + afo::test::scratch_file("afo_scenarios_", "design_out") +
+                          " --no-plots --quick --emit-config " + emitted + " > /dev/null 2>&1";
+  ASSERT_EQ(afo::test::run_command(cmd), 0) << cmd;
   const auto defaults = afo::host::load_scenario(afo::test::write_scenario("defaults_for_emit", "sensorless", 1.0, ""));
   // The file itself, applied to a configuration whose design tables are all different.
   DriveConfig scrambled = defaults.drive;
@@ -181,8 +183,7 @@ TEST(ConfigAgreement, EmittedConfigIsWhatTheFirmwareRuns) {
   const std::string sc = afo::test::write_scenario("names_drive_config", "sensorless", 1.0,
                                                    "[control]\nspeed_bandwidth = 25.0\n");
   {
-    std::ifstream in(sc);
-    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::string text = afo::test::read_file(sc);
     text.replace(text.find("[scenario]\n"), 11, "[scenario]\ndrive_config = \"" + emitted + "\"\n");
     std::ofstream(sc) << text;
   }
@@ -196,7 +197,7 @@ TEST(ConfigAgreement, ConfigFileForAnotherMotorIsRejected) {
   afo::plant::PlantConfig plant;
   const DriveConfig other = afo::host::product_drive_config(
       afo::cfg::load_motor_file(afo::test::source_path("motors/generic_2p2kw.toml")), plant);
-  const std::string path = testing::TempDir() + "other_motor_config.toml";
+  const std::string path = afo::test::scratch_file("afo_scenarios_", "other_motor_config.toml");
   {
     std::ofstream f(path);
     afo::host::write_drive_config(f, other);
@@ -212,7 +213,7 @@ TEST(ConfigAgreement, ConfigFileForAnotherMotorIsRejected) {
 }
 
 TEST(ConfigAgreement, BadValueInConfigFileNamesFileLineAndKey) {
-  const std::string path = testing::TempDir() + "bad_config.toml";
+  const std::string path = afo::test::scratch_file("afo_scenarios_", "bad_config.toml");
   std::ofstream(path) << "[control]\nspeed_bandwidth = 20.0\nvoltage_margin = 1.5\n";
   afo::plant::PlantConfig plant;
   DriveConfig c = afo::host::product_drive_config(paper(), plant);
@@ -230,15 +231,11 @@ TEST(ConfigAgreement, BadValueInConfigFileNamesFileLineAndKey) {
 // board's data: the header is what the motor file says (regenerated here and compared byte for
 // byte), and the result is the host's rule for that motor and board.
 TEST(ConfigAgreement, C2000ConfigIsTheRuleForTheMotorFile) {
-  const std::string header = testing::TempDir() + "motor_config.h";
+  const std::string header = afo::test::scratch_file("afo_scenarios_", "motor_config.h");
   const std::string cmd = std::string(AFO_DESIGN_BIN) + " --design " + afo::test::source_path("designs/product_250w.toml") +
                           " --motor-header " + header + " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-  };
-  EXPECT_EQ(slurp(header), slurp(afo::test::source_path("hal/c2000/include/hal_c2000/motor_config.h")))
+  ASSERT_EQ(afo::test::run_command(cmd), 0) << cmd;
+  EXPECT_EQ(afo::test::read_file(header), afo::test::read_file(afo::test::source_path("hal/c2000/include/hal_c2000/motor_config.h")))
       << "hal/c2000/include/hal_c2000/motor_config.h is out of date: regenerate it (docs/target-c2000.md)";
   const DriveConfig c2000 = afo::c2000::c2000_drive_config(afo::fw::kModeSensorless);
   const DriveConfig host = afo::fw::default_drive_config(afo::host::motor_config(paper()), afo::c2000::c2000_board());
