@@ -14,8 +14,7 @@ foreach(level 1 2 3 4)
   set_target_properties(${t} PROPERTIES CXX_STANDARD 98 CXX_EXTENSIONS OFF)
   target_compile_definitions(${t} PRIVATE AFO_C2000_DECL_ONLY=1 AFO_BUILD_LEVEL=${level})
   target_include_directories(${t} PRIVATE ${AFO_C2000_DIR}/include)
-  target_compile_options(${t} PRIVATE -std=c++03 -pedantic-errors -Werror)
-  target_link_libraries(${t} PRIVATE afo_firmware afo_target_warnings)
+  target_link_libraries(${t} PRIVATE afo_firmware afo_target_warnings afo_target_language)
 endforeach()
 
 # The objects above are part of `all`; this test fails if they no longer compile.
@@ -24,7 +23,8 @@ add_test(NAME c2000_host_compile_check
           afo_c2000_host_check_level2 afo_c2000_host_check_level3 afo_c2000_host_check_level4)
 set_tests_properties(c2000_host_compile_check PROPERTIES RUN_SERIAL TRUE)
 
-# Firmware rules (no double, 8-bit types, heap, exceptions, iostreams) over hal/c2000.
+# Firmware rules (cmake/check_target_code.cmake) over hal/c2000 alone (tests/firmware checks every
+# target directory, this one included).
 add_test(NAME firmware_rules_hal_c2000
   COMMAND ${CMAKE_COMMAND} "-DROOTS=${AFO_C2000_DIR}" -P ${CMAKE_SOURCE_DIR}/cmake/check_target_code.cmake)
 set_tests_properties(firmware_rules_hal_c2000 PROPERTIES PASS_REGULAR_EXPRESSION "target code clean")

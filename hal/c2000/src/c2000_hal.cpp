@@ -48,7 +48,7 @@ void DlogBuffer::record(const hal::DlogRecord& r) {
   }
 }
 
-C2000Hal::C2000Hal() : period_counts_(0u), dead_band_counts_(0u), adc_wait_timeouts_(0u) {}
+C2000Hal::C2000Hal() : period_counts_(0u), dead_band_counts_(0u), adc_wait_timeouts_(0u), interrupt_count_(0u) {}
 
 bool C2000Hal::init(const fw::BoardConfig& board) {
   // TBPRD of a symmetric (up-down) carrier at pwm_frequency.
@@ -283,6 +283,7 @@ uint16_t C2000Hal::pwm_period_counts() const {
 void C2000Hal::acknowledge_interrupt() {
   ADC_clearInterruptStatus(ADCA_BASE, ADC_INT_NUMBER1);
   Interrupt_clearACKGroup(INTERRUPT_ACK_GROUP1);
+  interrupt_count_ = interrupt_count_ + 1u;
 }
 
 }  // namespace c2000

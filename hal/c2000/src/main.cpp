@@ -50,9 +50,14 @@ struct CommandInput {
 };
 volatile CommandInput g_command = {0.0f, 0.0f, 0.0f, 0u, 0u, 0u};
 
+// The board's two objects, reached by the interrupt (which has no arguments). Every count the
+// ISR keeps lives in one of them (the drive's state, the HAL's interrupt and DLOG counters):
+// no other global is written in the ISR. The drive's coefficients are computed once, during the
+// C++ start-up before main (make_drive_params: float, init only), from the build level's
+// configuration; nothing runs the drive before main enables the interrupt.
 afo::c2000::C2000Hal g_hal;
-afo::fw::Drive<float>* g_drive = 0;
-volatile uint32_t g_isr_count = 0u;
+afo::fw::Drive<float> g_drive(afo::fw::make_drive_params<float>(afo::c2000::paper_motor_drive_config(kBuildLevelMode)),
+                              kDlogPrescaler);
 
 extern "C" AFO_C2000_INTERRUPT void afo_adca1_isr(void);
 
@@ -65,9 +70,8 @@ extern "C" AFO_C2000_INTERRUPT void afo_adca1_isr(void) {
   cmd.run = g_command.run != 0u;
   cmd.rs_adaptation = g_command.rs_adaptation != 0u;
   cmd.clear_fault = g_command.clear_fault != 0u;
-  g_drive->on_pwm_interrupt(g_hal, cmd);
-  g_isr_count = g_isr_count + 1u;
-  g_hal.acknowledge_interrupt();
+  g_drive.on_pwm_interrupt(g_hal, cmd);
+  g_hal.acknowledge_interrupt();  // counts the interrupt (C2000Hal::interrupt_count)
 }
 
 int main(void) {
@@ -81,9 +85,6 @@ int main(void) {
     for (;;) {
     }  // clock tree and pwm_period_counts disagree: PWM stays tripped
   }
-  // Coefficients computed once, before interrupts start (make_drive_params: float, init only).
-  static afo::fw::Drive<float> drive(afo::fw::make_drive_params<float>(config), kDlogPrescaler);
-  g_drive = &drive;
 
   Interrupt_register(INT_ADCA1, &afo_adca1_isr);
   Interrupt_enable(INT_ADCA1);
@@ -94,6 +95,6 @@ int main(void) {
   for (;;) {
     // Background loop: g_command is set from the debugger for bring-up; a serial or CAN command
     // interface would write it here. clear_fault is a request: drop it once the drive is Idle.
-    if (g_command.clear_fault != 0u && g_drive->state().id == afo::fw::kStateIdle) g_command.clear_fault = 0u;
+    if (g_command.clear_fault != 0u && g_drive.state().id == afo::fw::kStateIdle) g_command.clear_fault = 0u;
   }
 }

@@ -60,8 +60,9 @@ class C2000Hal {
   // the down-counter's complement, so it counts up and wraps at 2^32 (21.5 s).
   uint32_t timer_ticks();
 
-  // End of the ADC interrupt: clear ADCINT1 and acknowledge PIE group 1.
+  // End of the ADC interrupt: clear ADCINT1, acknowledge PIE group 1, count the interrupt.
   void acknowledge_interrupt();
+  uint32_t interrupt_count() const { return interrupt_count_; }  // wraps at 2^32 (5 days at 10 kHz)
 
   DlogBuffer& dlog_buffer() { return dlog_; }
   uint16_t dead_band_counts() const { return dead_band_counts_; }
@@ -79,6 +80,7 @@ class C2000Hal {
   uint16_t period_counts_;
   uint16_t dead_band_counts_;
   uint32_t adc_wait_timeouts_;  // read_adc found ADCB not finished (should stay 0)
+  uint32_t interrupt_count_;    // ADC interrupts acknowledged since init
   DlogBuffer dlog_;
 };
 
