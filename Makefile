@@ -36,10 +36,24 @@ build: configure
 demo: build
 	./build/$(PRESET)/tools/afodrive-hil scenarios/default.toml --out out
 
-# CTest prints skipped tests after its summary; the summary line is repeated last.
+# CTest counts a skipped test as passed. The last line here counts passes, failures and skips, and
+# a skip fails `make test`: on a full install (make deps) every test runs, so a skip means a missing
+# tool (QEMU, the cross compiler) or a test that did not do its job. Tests that a preset excludes
+# by label (the sanitizer preset: "slow", CMakePresets.json) are listed by name, not run.
 test: build
-	@set -o pipefail; ctest --preset $(PRESET) -j$(JOBS) 2>&1 | tee build/$(PRESET)/ctest.log; \
-	  status=$$?; grep -E "tests passed|tests failed" build/$(PRESET)/ctest.log | tail -1; exit $$status
+	@set -o pipefail; log=build/$(PRESET)/ctest.log; \
+	  ctest --preset $(PRESET) -j$(JOBS) 2>&1 | tee $$log; status=$$?; \
+	  names() { sed -n 's/^ *Test *#[0-9]*: //p' | sort; }; \
+	  excluded=$$(comm -23 <(ctest --test-dir build/$(PRESET) -N | names) <(ctest --preset $(PRESET) -N | names)); \
+	  n_excluded=$$(printf '%s' "$$excluded" | grep -c . || true); \
+	  [ "$$n_excluded" = 0 ] || { echo "Not run by the $(PRESET) preset (excluded by label):"; echo "$$excluded" | sed 's/^/  /'; }; \
+	  total=$$(sed -n 's/.*tests failed out of \([0-9]*\)$$/\1/p' $$log | tail -1); \
+	  failed=$$(sed -n 's/.*tests passed, \([0-9]*\) tests\{0,1\} failed out of.*/\1/p' $$log | tail -1); \
+	  skipped=$$(grep -cE '^[[:space:]]*[0-9]+ - .* \((Skipped|Disabled)\)$$' $$log || true); \
+	  total=$${total:-0}; failed=$${failed:-0}; passed=$$((total - failed - skipped)); \
+	  echo "$(PRESET): $$total tests: $$passed passed, $$failed failed, $$skipped skipped; $$n_excluded excluded by the preset"; \
+	  [ "$$skipped" = 0 ] || { echo "make test: $$skipped test(s) skipped (listed above): a full install runs every test"; status=1; }; \
+	  exit $$status
 
 test-asan:
 	$(MAKE) test PRESET=asan

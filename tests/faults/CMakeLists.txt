@@ -6,12 +6,16 @@ target_link_libraries(test_faults PRIVATE afo_hal_host GTest::gtest_main afo_war
 target_compile_definitions(test_faults PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_faults DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "faults")
 
-# Rs thermal drift: the ideal variant in the default suite; the realistic 60 s switching
-# run is skipped unless AFO_SLOW_TESTS=1, which the release test preset (make test) sets.
+# Rs thermal drift: the ideal variant in every preset; the realistic 60 s switching run carries the
+# label "slow", which the sanitizer test preset excludes (CMakePresets.json; several minutes
+# there) and `make test` lists as not run by that preset.
 add_executable(test_rs_thermal_drift test_rs_thermal_drift.cpp)
 target_link_libraries(test_rs_thermal_drift PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 target_compile_definitions(test_rs_thermal_drift PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(test_rs_thermal_drift DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "faults;slow" TIMEOUT 900)
+gtest_discover_tests(test_rs_thermal_drift TEST_FILTER "-RsThermalDrift.Realistic*" DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "faults" TIMEOUT 900)
+gtest_discover_tests(test_rs_thermal_drift TEST_FILTER "RsThermalDrift.Realistic*" DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS "slow" TIMEOUT 900)  # one label: a list does not survive discovery
 
 # The ISR deadline of firmware/isr.h with a scripted tick counter (step and exit checks, wrap).
 add_executable(test_isr_deadline test_isr_deadline.cpp)

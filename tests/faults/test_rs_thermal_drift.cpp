@@ -1,13 +1,12 @@
 // The paper's promise under a temperature rise (docs/reliability.md section 4):
 // rs_thermal_drift at 5 rad/s and 50 % load, the motor's Rs +50 % over 60 s, Rs adaptation on
-// from 1 s. The ideal variant runs in the default suite (2 s wall); the realistic one (switching
-// inverter, about 25 s wall) only with AFO_SLOW_TESTS=1 (label "slow"). Both trace at full rate
-// (610k rows).
+// from 1 s. The ideal variant runs in every preset (2 s wall); the realistic one (switching
+// inverter, about 25 s wall) carries the label "slow", which the sanitizer preset excludes. Both
+// trace at full rate (610k rows).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "hal_host/hil_simulation.h"
@@ -66,9 +65,8 @@ TEST(RsThermalDrift, IdealTracksSpeedAndRs) {
 }
 
 TEST(RsThermalDrift, RealisticTracksRs) {
-  // 60 s of the switching inverter: about 30 s wall in Release; the release test preset (make test)
-  // sets AFO_SLOW_TESTS=1, the sanitizer preset does not (several minutes there).
-  if (!std::getenv("AFO_SLOW_TESTS")) GTEST_SKIP() << "60 s switching run (about 30 s wall): set AFO_SLOW_TESTS=1";
+  // 60 s of the switching inverter: about 30 s wall in Release (label "slow": not in the sanitizer
+  // preset, where it takes several minutes; tests/faults/CMakeLists.txt).
   const DriftFigures f = run_drift("scenarios/rs_thermal_drift.toml");
   EXPECT_EQ(f.fault, 0);
   EXPECT_LE(f.max_rs_error, 0.05);  // the documented limit (docs/reliability.md section 4)
