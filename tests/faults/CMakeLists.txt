@@ -22,3 +22,10 @@ add_executable(test_isr_deadline test_isr_deadline.cpp)
 target_link_libraries(test_isr_deadline PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 target_compile_definitions(test_isr_deadline PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_isr_deadline DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "faults")
+
+# One test per fault code at the level of drive_step (float and Q24): the smallest input that
+# trips each code and the nearest that does not (tools/mutation/mutate.py removes each detection).
+add_executable(test_fault_codes test_fault_codes.cpp)
+target_link_libraries(test_fault_codes PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
+target_compile_definitions(test_fault_codes PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_fault_codes DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "faults")
