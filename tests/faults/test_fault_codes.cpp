@@ -216,7 +216,7 @@ TYPED_TEST(FaultCodes, SmallestSingleSampleCurrentErrorThatTrips) {
       f.current[0] = static_cast<uint16_t>(f.current[0] + direction * n);
       code = this->step(s, f).s.fault;
     }
-    const double amps = n * afo::num::to_float(this->p().current_per_count) * this->p().base.current;
+    const double amps = static_cast<double>(n) * afo::num::to_float(this->p().current_per_count) * this->p().base.current;
     std::printf("single-sample error on phase a of %+d counts (%+.3f A) trips code %d\n", direction * n,
                 direction * amps, static_cast<int>(code));
     EXPECT_GT(amps, 1.0) << "one sample of a healthy sensor's noise must not trip";
@@ -271,8 +271,11 @@ TYPED_TEST(FaultCodes, OverspeedTripsJustAboveTheLimit) {
   this->expect_trip(this->step(s), afo::fw::kFaultOverspeed);
 }
 
-// 6: a current code at a rail (0, the top code, or beyond it) with the gates on: the reading is
-// not a measurement. Checked before the overcurrent rule, which a rail code would also pass.
+// 6: a current code at a rail (0, the top code, or beyond it), once calibrated: the reading is
+// not a measurement. Checked before the overcurrent rule, which a rail code would also pass. One
+// code inside each rail is a measurement: with the overcurrent threshold above full scale it
+// trips nothing (checked in Idle: in Running a sample that far off kicks the speed estimate, see
+// the overcurrent case).
 TYPED_TEST(FaultCodes, AdcRailTripsAtEitherRailBeforeOvercurrent) {
   const uint16_t top = this->p().adc_max;
   for (uint16_t code : {uint16_t(0), top, uint16_t(top + 1), uint16_t(0xFFFF)}) {
@@ -280,16 +283,17 @@ TYPED_TEST(FaultCodes, AdcRailTripsAtEitherRailBeforeOvercurrent) {
     f.current[1] = code;
     this->expect_trip(this->step(this->running(), f), afo::fw::kFaultAdcRail);
   }
-  // One code inside each rail is a measurement: with the overcurrent threshold above full scale
-  // nothing trips.
   auto p = this->p();
   p.overcurrent = typename TestFixture::T(1.5f);
-  for (uint16_t code : {uint16_t(1), uint16_t(top - 1)}) {
+  DriveCommand stop = this->cmd();
+  stop.run = false;
+  for (uint16_t code : {uint16_t(0), uint16_t(1), uint16_t(top - 1), top}) {
     AdcFrame f = this->frame();
     f.current[1] = code;
-    const auto r = TestFixture::step(p, this->running(), f, this->cmd());
-    EXPECT_EQ(r.s.fault, afo::fw::kFaultNone) << code;
-    EXPECT_TRUE(r.pwm.enable) << code;
+    const auto r = TestFixture::step(p, this->stopped(), f, stop);
+    const bool rail = code == 0 || code == top;
+    EXPECT_EQ(r.s.fault, rail ? afo::fw::kFaultAdcRail : afo::fw::kFaultNone) << code;
+    EXPECT_FALSE(r.pwm.enable) << code;
   }
 }
 
@@ -456,6 +460,33 @@ TYPED_TEST(FaultCodes, RsAtClampTripsAfterTheClampTime) {
   const auto r = TestFixture::step(this->p(), s, this->frame(), c);
   this->expect_running(r);
   EXPECT_EQ(r.s.rs_clamp_count, 0);
+}
+
+// 17: a non-finite command field, in any state (firmware/protection/command.h). A finite one
+// beyond the limits is clamped (speed: the motor's max_speed), not a fault.
+TYPED_TEST(FaultCodes, InvalidCommandTripsOnANonFiniteField) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int field = 0; field < 3; ++field)
+    for (float bad : {nan, inf, -inf}) {
+      DriveCommand c = this->cmd();
+      (field == 0 ? c.speed_ref : field == 1 ? c.id_ref : c.iq_ref) = bad;
+      this->expect_trip(TestFixture::step(this->p(), this->running(), this->frame(), c), afo::fw::kFaultInvalidCommand);
+      c.run = false;
+      const auto idle = TestFixture::step(this->p(), this->stopped(), this->frame(), c);
+      EXPECT_EQ(idle.s.fault, afo::fw::kFaultInvalidCommand) << "in Idle too";
+      EXPECT_FALSE(idle.pwm.enable);
+    }
+  auto s = this->running();
+  s.speed_divider = static_cast<int16_t>(this->p().speed_decimation - 1);  // the speed loop reads the command now
+  for (float big : {1.0e30f, -std::numeric_limits<float>::max()}) {
+    DriveCommand c = this->cmd();
+    c.speed_ref = big;
+    const auto r = TestFixture::step(this->p(), s, this->frame(), c);
+    this->expect_running(r);
+    const float limit = this->p().speed_ref_max / this->p().base.mech_speed;
+    EXPECT_NEAR(afo::num::to_float(r.s.speed_ref), big > 0 ? limit : -limit, 1e-5) << "clamped to max_speed";
+  }
 }
 
 // 7 (float only: every Q24 bit pattern is a number): a non-finite estimator state.

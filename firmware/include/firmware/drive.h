@@ -17,31 +17,15 @@
 #include "control/transforms.h"
 #include "estimator/adaptive_flux_observer.h"
 #include "numeric/convert.h"
+#include "firmware/drive_command.h"
 #include "firmware/drive_params.h"
 #include "firmware/faults.h"
+#include "firmware/protection.h"
+#include "firmware/state_id.h"
 #include "hal/hal_types.h"
 
 namespace afo {
 namespace fw {
-
-enum DriveStateId {
-  kStateIdle = 0,
-  kStateCalibrating = 1,
-  kStateMagnetising = 2,
-  kStateRunning = 3,
-  kStateFault = 4
-};
-
-// What the outside world asks for. SI, mechanical speed.
-struct DriveCommand {
-  float speed_ref;     // [rad/s mech]
-  float id_ref;        // [A] current mode only
-  float iq_ref;        // [A] current mode only
-  bool run;
-  bool rs_adaptation;  // enable stator-resistance adaptation
-  bool clear_fault;
-  DriveCommand() : speed_ref(0.0f), id_ref(0.0f), iq_ref(0.0f), run(false), rs_adaptation(false), clear_fault(false) {}
-};
 
 // One sample of the trip snapshot (per unit, as the ISR saw it).
 template <typename T>
@@ -166,57 +150,6 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.rs_clamp_count = 0;
 }
 
-template <typename T>
-inline void trip(DriveState<T>& s, FaultCode code) {
-  if (s.id == kStateFault) return;
-  s.id = kStateFault;
-  s.fault = code;
-  s.counter = 0;
-}
-
-// A trip that names the phase or channel it found (kept only for the first, latched trip).
-template <typename T>
-inline void trip_channel(DriveState<T>& s, FaultCode code, int16_t channel) {
-  if (s.id == kStateFault) return;
-  s.fault_channel = channel;
-  trip(s, code);
-}
-
-// Current-sensor plausibility: the phase currents of a three-wire machine sum to zero. A channel
-// offset, gain error or frozen code leaves a residual; a leaky count rides over the zero
-// crossings of a periodic residual (gain error). If exactly one channel's code has not changed
-// during the whole count, that channel is stuck.
-template <typename T>
-inline void current_sensor_check(const DriveParams<T>& p, DriveState<T>& s) {
-  const T sum = s.i_phase[0] + s.i_phase[1] + s.i_phase[2];
-  T largest = T(0.0f);
-  for (int k = 0; k < 3; ++k) largest = num::max_of(largest, num::abs(s.i_phase[k]));
-  const T limit = p.current_sum_max + p.current_sum_rel * largest;
-  if (num::abs(sum) > limit) ++s.current_sum_count;
-  else if (s.current_sum_count > 0) --s.current_sum_count;
-  if (s.current_sum_count < p.current_sum_steps) return;
-  int16_t frozen = -1;
-  int16_t n_frozen = 0;
-  for (int16_t k = 0; k < 3; ++k)
-    if (s.code_unchanged[k] >= s.current_sum_count) {
-      ++n_frozen;
-      frozen = k;
-    }
-  if (n_frozen == 1) trip_channel(s, kFaultAdcStuck, frozen);
-  else trip(s, kFaultCurrentSensor);
-}
-
-template <typename T>
-inline FaultCode estimator_fault_code(est::EstimatorFault f) {
-  switch (f) {
-    case est::kEstimatorNonFinite: return kFaultEstimatorNonFinite;
-    case est::kEstimatorFluxOutOfRange: return kFaultEstimatorFlux;
-    case est::kEstimatorSpeedOutOfRange: return kFaultEstimatorSpeed;
-    case est::kEstimatorDiverged: return kFaultEstimatorDiverged;
-    default: return kFaultNone;
-  }
-}
-
 // Field-oriented control for one period; returns false if it tripped.
 template <typename T>
 inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t encoder, const DriveCommand& cmd,
@@ -251,21 +184,8 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
   oin.adapt_speed = !magnetising || p.mode != kModeSensorless;
   oin.adapt_rs = cmd.rs_adaptation && !magnetising;
   est::observer_step(p.observer, s.observer, oin);
-  if (s.observer.fault != est::kEstimatorOk) {
-    trip(s, estimator_fault_code<T>(s.observer.fault));
-    return false;
-  }
-  // Rs estimate pinned: the adaptation's integral at rs_min or rs_max (RsAdaptationState::at_limit,
-  // which keeps its value while the adaptation's gates freeze it) with the adaptation enabled,
-  // continuously for rs_clamp_steps: the true Rs is outside the clamp, or the estimator is lost.
-  if (oin.adapt_rs && p.rs_clamp_steps > 0 && s.observer.rs.at_limit) {
-    if (++s.rs_clamp_count > p.rs_clamp_steps) {
-      trip(s, kFaultRsAtClamp);
-      return false;
-    }
-  } else {
-    s.rs_clamp_count = 0;
-  }
+  if (protection::estimator_check(s)) return false;
+  if (protection::rs_clamp_check(p, s, oin.adapt_rs)) return false;
   if (p.mode == kModeSensorless) {
     s.omega_r = num::convert<T>(s.observer.speed.estimate);
   } else {
@@ -274,10 +194,7 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
     const T theta_rotor = T(static_cast<float>(p.encoder.pole_pairs)) * s.encoder.theta;
     s.theta_e = num::wrap_pi(theta_rotor + s.theta_slip);
   }
-  if (num::abs(s.omega_r) > p.overspeed) {
-    trip(s, kFaultOverspeed);
-    return false;
-  }
+  if (protection::overspeed_check(p, s)) return false;
 
   const num::Complex<T> unit = num::unit_vector(s.theta_e);
   s.i_dq = ctl::park(s.i_ab, unit);
@@ -310,47 +227,14 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
       const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
       const T t_hi = num::min_of(p.torque_limit, k_t * iq_hi);
       s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r, t_lo, t_hi);
-      // Stall: the speed loop at its torque limit, the speed far from the reference, and the
-      // speed not moving towards it (an accelerating drive is not stalled). This also catches an
-      // estimator that has lost the rotor while its own signals stay consistent (a demagnetised
-      // machine driven away by an overhauling load looks like an R-L load to the observer).
-      const T accel = s.omega_r - s.stall_last_speed;  // per speed-loop step [pu]
-      s.stall_last_speed = s.omega_r;
-      s.stall_accel = s.stall_accel + p.stall_filter * (accel - s.stall_accel);
-      const T error = s.speed.speed_ref_limited - s.omega_r;
-      const bool at_limit = !(s.torque_ref < t_hi * T(0.98f)) || !(s.torque_ref > t_lo * T(0.98f));
-      const bool towards = (error > zero && s.stall_accel > p.stall_min_accel) ||
-                           (error < zero && s.stall_accel < -p.stall_min_accel);
-      s.stall_count = at_limit && num::abs(error) > p.stall_speed_error && !towards ? s.stall_count + 1 : 0;
-      if (s.stall_count > p.stall_steps) {
-        trip(s, kFaultStall);
-        return false;
-      }
+      if (protection::stall_check(p, s, t_lo, t_hi)) return false;
     }
     iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
     iq_ref = num::clamp(iq_ref, iq_lo, iq_hi);
   }
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
-  // Open phase: the reference projected on each phase against the measured phase current. Only
-  // samples where the phase reference is large count (a phase current crosses zero twice per
-  // electrical period, and a standing current vector may leave one phase at zero forever).
-  if (p.open_phase_steps > 0) {
-    T ref[3];
-    ctl::inverse_clarke(ctl::inverse_park(s.i_ref, unit), ref[0], ref[1], ref[2]);
-    for (int16_t k = 0; k < 3; ++k) {
-      const T r = num::abs(ref[k]);
-      const T m = num::abs(s.i_phase[k]);
-      if (r > p.open_phase_current) {
-        if (m < T(0.2f) * r) ++s.open_phase_count[k];
-        else if (m > T(0.5f) * r) s.open_phase_count[k] = 0;
-      }
-      if (s.open_phase_count[k] >= p.open_phase_steps) {
-        trip_channel(s, kFaultOpenPhase, k);
-        return false;
-      }
-    }
-  }
+  if (protection::open_phase_check(p, s, unit)) return false;
 
   // Indirect field orientation: slip from the torque current and the model flux.
   s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);
@@ -401,14 +285,12 @@ inline void volts_per_hertz_step(const DriveParams<T>& p, DriveState<T>& s, cons
 // One PWM period. `pwm` receives the compare values for the next period.
 template <typename T>
 inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::AdcFrame& adc, uint32_t encoder,
-                       const DriveCommand& cmd, hal::PwmCommand& pwm) {
+                       const DriveCommand& command, hal::PwmCommand& pwm) {
   ++s.counter;
   // Measurements in per unit.
   T i_phase[3];
-  bool at_rail = false;
   for (int k = 0; k < 3; ++k) {
     const int32_t code = static_cast<int32_t>(adc.current[k]);
-    at_rail = at_rail || code == 0 || code == static_cast<int32_t>(p.adc_max);
     i_phase[k] = num::times_int(p.current_per_count, code - s.offset[k]) - s.offset_fine[k];
   }
   s.vdc = num::times_int(p.vdc_per_count, static_cast<int32_t>(adc.vdc));
@@ -418,16 +300,8 @@ inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::Adc
   // protection keeps the raw phase currents.
   if (s.id == kStateRunning) ctl::current_balance_update(p.current_balance, s.current_balance, i_phase, s.i_ab);
   s.i_ab = ctl::current_balance_correct(p.current_balance, s.current_balance, s.i_ab);
-  for (int k = 0; k < 3; ++k) {
-    s.i_phase[k] = i_phase[k];
-    const int32_t code = static_cast<int32_t>(adc.current[k]);
-    if (code == s.last_code[k]) {
-      if (s.code_unchanged[k] < 1000000000) ++s.code_unchanged[k];
-    } else {
-      s.code_unchanged[k] = 0;
-    }
-    s.last_code[k] = code;
-  }
+  for (int k = 0; k < 3; ++k) s.i_phase[k] = i_phase[k];
+  protection::track_codes(s, adc);
   if (s.id != kStateFault) {
     SnapshotSample<T>& snap = s.snapshot[s.snapshot_head];
     for (int k = 0; k < 3; ++k) snap.i_phase[k] = i_phase[k];
@@ -439,21 +313,9 @@ inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::Adc
     if (s.snapshot_count < kSnapshotLength) ++s.snapshot_count;
   }
 
-  // Protection, every period, before anything is commanded.
-  const bool gates_on = s.id == kStateMagnetising || s.id == kStateRunning;
-  if (!gates_on) {
-    for (int k = 0; k < 3; ++k) s.open_phase_count[k] = 0;
-    s.current_sum_count = 0;
-  }
-  if (adc.fault_inputs & 1u) detail::trip(s, kFaultHardwareTrip);
-  if (s.calibrated) {
-    for (int k = 0; k < 3; ++k)
-      if (num::abs(i_phase[k]) > p.overcurrent) detail::trip(s, kFaultOvercurrent);
-    if (gates_on && at_rail) detail::trip(s, kFaultAdcRail);
-    if (gates_on && p.current_sum_steps > 0) detail::current_sensor_check(p, s);
-  }
-  if (s.vdc > p.vdc_max) detail::trip(s, kFaultOvervoltage);
-  if (gates_on && s.vdc < p.vdc_min) detail::trip(s, kFaultUndervoltage);
+  // Protection, every period, before anything is commanded (firmware/protection.h): the
+  // command is used only as checked there.
+  const DriveCommand cmd = protection::entry_check(p, s, adc, command);
 
   bool enable = false;
   switch (s.id) {
@@ -518,7 +380,10 @@ inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::Adc
   pwm.enable = enable;
   const float period = static_cast<float>(p.pwm_period_counts);
   for (int k = 0; k < 3; ++k) {
-    const float counts = num::to_float(s.duty[k]) * period + 0.5f;
+    // Limited to [0, period] before the conversion, which a value outside uint16_t's range (or a
+    // NaN, which goes to 0 here) would make undefined; the modulator's duties are in [0, 1].
+    const float raw = num::to_float(s.duty[k]) * period + 0.5f;
+    const float counts = raw > 0.0f ? num::min_of(raw, period) : 0.0f;
     pwm.compare[k] = enable ? static_cast<uint16_t>(counts) : static_cast<uint16_t>(p.pwm_period_counts / 2);
   }
   if (!enable) {
@@ -532,7 +397,7 @@ inline void drive_step(const DriveParams<T>& p, DriveState<T>& s, const hal::Adc
 // for its own trips.
 template <typename T>
 inline void trip_output_off(const DriveParams<T>& p, DriveState<T>& s, FaultCode code, hal::PwmCommand& pwm) {
-  detail::trip(s, code);
+  protection::trip(s, code);
   pwm.enable = false;
   for (int k = 0; k < 3; ++k) pwm.compare[k] = static_cast<uint16_t>(p.pwm_period_counts / 2);
   s.v_pending = num::Complex<T>();

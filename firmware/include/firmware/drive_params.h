@@ -55,6 +55,8 @@ struct DriveParams {
   T vf_volts_per_speed;        // V/f slope [pu voltage per pu speed]
   T vf_boost;                  // [pu]
   // protection
+  float speed_ref_max;         // [rad/s mech] the command's speed reference is clamped to it (motor max_speed)
+  float current_ref_max;       // [A] and its current references (motor max_current)
   T overcurrent;               // [pu]
   T vdc_max, vdc_min;          // [pu]
   T overspeed;                 // [pu electrical]
@@ -268,6 +270,8 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.vf_volts_per_speed = T(v_rated / b.voltage);
   p.vf_boost = T(m.rs * m.rated_flux / m.lm / b.voltage);
 
+  p.speed_ref_max = m.max_speed;
+  p.current_ref_max = m.max_current;
   p.overcurrent = T(c.protection.overcurrent / b.current);
   p.vdc_max = T(c.protection.vdc_max / b.voltage);
   p.vdc_min = T(c.protection.vdc_min / b.voltage);

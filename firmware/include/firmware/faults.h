@@ -1,7 +1,8 @@
 #ifndef AFODRIVE_FIRMWARE_FAULTS_H
 #define AFODRIVE_FIRMWARE_FAULTS_H
-// Fault codes latched by the drive (docs/firmware.md). Every trip turns the PWM off in the
-// ISR that detects it and stays latched until an explicit clear with the run command off.
+// Fault codes latched by the drive (docs/reliability.md, section 1; the rules in
+// firmware/protection/). Every trip turns the PWM off in the ISR that detects it and stays latched
+// until an explicit clear with the run command off.
 namespace afo {
 namespace fw {
 
@@ -22,8 +23,10 @@ enum FaultCode {
   kFaultAdcStuck = 13,         // current sum implausible and one channel's code frozen meanwhile
   kFaultCurrentSensor = 14,    // |i_a + i_b + i_c| persistently large: offset or gain fault of a channel
   kFaultIsrOverrun = 15,       // the ISR took longer than its budget (HAL tick counter, isr.h)
-  kFaultRsAtClamp = 16         // Rs adaptation's integral at its rs_min/rs_max clamp for too long
+  kFaultRsAtClamp = 16,        // Rs adaptation's integral at its rs_min/rs_max clamp for too long
+  kFaultInvalidCommand = 17    // a non-finite command field (NaN or infinity) at the ISR's entry
 };
+enum { kFaultCodeCount = 18 };  // codes 0 .. kFaultCodeCount - 1
 
 }  // namespace fw
 }  // namespace afo

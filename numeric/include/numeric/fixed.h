@@ -236,6 +236,18 @@ struct ScalarOps<Fixed<Q> > {
     return x == F::min() ? F::max() : -x;
   }
   static F times_int(F step, int32_t n) { return step.times(n); }
+  // x - 2 pi k with k the nearest integer to x / 2 pi, for any x (num::wrap_pi): one integer
+  // division of the magnitudes (no implementation-defined rounding of a negative quotient in
+  // C++03); exact in the raw values. Needs 2 pi in range: Q <= 28.
+  static F reduce_angle(F x) {
+    (void)sizeof(char[Q <= 28 ? 1 : -1]);
+    const uint32_t two_pi = static_cast<uint32_t>(F(6.28318530717959f).raw());
+    const uint32_t m = fixed_detail::magnitude(x.raw());
+    const uint32_t k = (m + two_pi / 2u) / two_pi;  // m < 2^31, so the sum stays below 2^32
+    const uint32_t r = m - k * two_pi;              // modulo 2^32: k two_pi <= m + two_pi / 2
+    const int32_t reduced = fixed_detail::wrap(r);  // in [-two_pi / 2, two_pi / 2]
+    return F::from_raw(x.raw() < 0 ? -reduced : reduced);
+  }
   static F div(F num, F den) { return num / den; }
   static F sqrt(F x) {
     if (x.raw() <= 0) return F();

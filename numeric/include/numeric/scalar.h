@@ -71,6 +71,19 @@ struct ScalarOps<float> {
   // Non-finite check without <cmath> classification (not available in C++03 on every target):
   // NaN fails x == x, and +-inf fails (x - x) == 0. Valid because no fast-math is used.
   static bool is_finite(float x) { return x == x && (x - x) == 0.0f; }
+  // x - 2 pi round(x / 2 pi) for any x, in a fixed number of operations (wrap_pi below): within
+  // 2e-4 rad of [-pi, pi] for |x| < 1e6 rad (two-part 2 pi: 6.25 has 5 significant bits, so
+  // k * 6.25 is exact for the k < 2^19 of that range). A NaN, an infinity or |x| >= 1e6 rad (no
+  // meaningful angle in float: its resolution there is 0.06 rad) gives 0.
+  static float reduce_angle(float x) {
+    if (!(x < 1.0e6f && x > -1.0e6f)) return 0.0f;
+    const float inv_two_pi = 0.159154943f;
+    const int32_t k = static_cast<int32_t>(x * inv_two_pi + (x < 0.0f ? -0.5f : 0.5f));
+    const float kf = static_cast<float>(k);
+    const float two_pi_hi = 6.25f;
+    const float two_pi_lo = 3.31853071796e-2f;  // 2 pi - two_pi_hi
+    return (x - kf * two_pi_hi) - kf * two_pi_lo;
+  }
 };
 
 template <typename T>
@@ -136,14 +149,21 @@ inline T max_of(T a, T b) {
   return a < b ? b : a;
 }
 
-// Angle wrapped to [-pi, pi). One subtraction suffices for the per-period increments of the ISR,
-// the loop covers any input.
+// Angle wrapped to [-pi, pi), in a bounded number of operations for any input (the ISR must
+// return for any input, NaN included: docs/reliability.md). One step of 2 pi covers the ISR's
+// per-period increments; anything further out (an encoder glitch, a corrupted state) goes through
+// ScalarOps<T>::reduce_angle, a range reduction with a fixed number of operations, and one more
+// step. A non-finite float angle gives 0.
 template <typename T>
 inline T wrap_pi(T angle) {
   const T pi = T(3.14159265358979f);
   const T two_pi = T(6.28318530717959f);
-  while (!(angle < pi)) angle = angle - two_pi;
-  while (angle < -pi) angle = angle + two_pi;
+  if (!(angle < pi)) angle = angle - two_pi;
+  else if (angle < -pi) angle = angle + two_pi;
+  if (angle < pi && !(angle < -pi)) return angle;
+  angle = ScalarOps<T>::reduce_angle(angle);
+  if (!(angle < pi)) angle = angle - two_pi;
+  else if (angle < -pi) angle = angle + two_pi;
   return angle;
 }
 
