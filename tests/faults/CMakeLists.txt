@@ -29,3 +29,10 @@ add_executable(test_fault_codes test_fault_codes.cpp)
 target_link_libraries(test_fault_codes PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 target_compile_definitions(test_fault_codes PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_fault_codes DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "faults")
+
+# The ISR returns within its budget for any input (float and Q24, every state): the firmware on
+# a scalar that counts its operations (counted_scalar.h), fed hostile inputs from a recorded run.
+add_executable(test_isr_any_input test_isr_any_input.cpp)
+target_link_libraries(test_isr_any_input PRIVATE afo_pil_recorder GTest::gtest_main afo_warnings)
+target_compile_definitions(test_isr_any_input PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_isr_any_input DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "faults" TIMEOUT 900)

@@ -1,0 +1,372 @@
+// The ISR returns within its budget for any input (docs/reliability.md, "Any input"): NaN,
+// infinities, denormals and extreme values in every field of the command, the ADC frame and the
+// encoder count, in every state of the drive, for the float and the Q24 firmware.
+//
+// The measure is deterministic: the firmware runs on Counted<B> (counted_scalar.h), which counts
+// every scalar operation of the ISR (Drive<T>::on_pwm_interrupt, DLOG record included). A
+// closed-loop run is recorded ISR by ISR (the PIL recording of hal_host/isr_recorder.h) and
+// replayed into the counted drive, which must reproduce the recorded outputs bit for bit. The
+// budget is one figure per build: the most expensive ISR of the normal runs of every mode below
+// (the sensored speed loop's, with the observer alongside), plus 5 %. From copies of the drive in each
+// state, every hostile input is fed to one ISR, followed by four recorded ones (a corrupted value
+// may stay in the state), and a seeded stream of 200 random hostile ISRs follows; every ISR must
+// stay within the budget, and a count of 20 budgets aborts the ISR (a loop that does not end fails
+// here instead of hanging). The Cortex-M4F under QEMU runs the same kind of recording in
+// tests/pil (PilHostileInputs).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "counted_scalar.h"
+#include "firmware/isr.h"
+#include "hal_host/isr_recorder.h"
+#include "hal_host/scenario.h"
+
+namespace {
+
+using afo::fw::DriveCommand;
+using afo::hal::AdcFrame;
+using afo::pil::IsrInput;
+using afo::test::Counted;
+using afo::test::OpCounter;
+
+// The HAL of a replayed ISR: one input, the output kept. Its clock does not move (the deadline
+// is the ISR glue's own test, test_isr_deadline).
+class InputHal {
+ public:
+  explicit InputHal(const IsrInput& in) : in_(in) {}
+  AdcFrame read_adc() { return in_.adc; }
+  uint32_t read_encoder() { return in_.encoder; }
+  void write_pwm(const afo::hal::PwmCommand& c) { pwm = c; }
+  void dlog(const afo::hal::DlogRecord&) {}
+  uint16_t pwm_period_counts() const { return 5000; }
+  uint32_t timer_ticks() { return 0u; }
+  afo::hal::PwmCommand pwm{};
+
+ private:
+  const IsrInput& in_;
+};
+
+template <typename C>
+struct IsrCost {
+  uint64_t ops = 0;
+  afo::hal::PwmCommand pwm{};
+};
+
+template <typename C>
+IsrCost<C> run_isr(afo::fw::Drive<C>& drive, const IsrInput& in) {
+  InputHal hal(in);
+  OpCounter::count = 0;
+  drive.on_pwm_interrupt(hal, in.command);
+  IsrCost<C> c;
+  c.ops = OpCounter::count;
+  c.pwm = hal.pwm;
+  return c;
+}
+
+// The hostile variants of one recorded input: each field in turn, then all at once.
+std::vector<std::pair<std::string, IsrInput>> hostile_inputs(const IsrInput& base, uint16_t adc_max) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::vector<std::pair<const char*, float>> floats = {
+      {"NaN", std::numeric_limits<float>::quiet_NaN()}, {"+inf", inf}, {"-inf", -inf},
+      {"+denormal", 1.0e-40f}, {"-denormal", -1.0e-40f}, {"FLT_MIN", std::numeric_limits<float>::min()},
+      {"+FLT_MAX", std::numeric_limits<float>::max()}, {"-FLT_MAX", -std::numeric_limits<float>::max()},
+      {"+1e30", 1.0e30f}, {"-1e30", -1.0e30f}, {"0", 0.0f}};
+  const std::vector<uint16_t> codes = {0, 1, static_cast<uint16_t>(adc_max / 2), static_cast<uint16_t>(adc_max - 1), adc_max,
+                                       static_cast<uint16_t>(adc_max + 1), 0x7FFF, 0x8000, 0xFFFF};
+  std::vector<std::pair<std::string, IsrInput>> v;
+  const char* names[3] = {"speed_ref", "id_ref", "iq_ref"};
+  for (int f = 0; f < 3; ++f)
+    for (const auto& [name, x] : floats) {
+      IsrInput in = base;
+      (f == 0 ? in.command.speed_ref : f == 1 ? in.command.id_ref : in.command.iq_ref) = x;
+      v.push_back({std::string(names[f]) + "=" + name, in});
+    }
+  for (int b = 0; b < 3; ++b) {
+    IsrInput in = base;
+    bool& field = b == 0 ? in.command.run : b == 1 ? in.command.rs_adaptation : in.command.clear_fault;
+    field = !field;
+    v.push_back({std::string(b == 0 ? "run" : b == 1 ? "rs_adaptation" : "clear_fault") + " toggled", in});
+  }
+  for (int k = 0; k < 4; ++k)
+    for (uint16_t c : codes) {
+      IsrInput in = base;
+      (k < 3 ? in.adc.current[k] : in.adc.vdc) = c;
+      v.push_back({(k < 3 ? "current[" + std::to_string(k) + "]" : std::string("vdc")) + "=" + std::to_string(c), in});
+    }
+  for (uint16_t bits : {uint16_t(1), uint16_t(0xFFFE), uint16_t(0xFFFF)}) {
+    IsrInput in = base;
+    in.adc.fault_inputs = bits;
+    v.push_back({"fault_inputs=" + std::to_string(bits), in});
+  }
+  for (uint32_t e : {0u, 1u, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu, base.encoder + 0x80000000u, base.encoder + 12345u}) {
+    IsrInput in = base;
+    in.encoder = e;
+    v.push_back({"encoder=" + std::to_string(e), in});
+  }
+  {
+    IsrInput in = base;
+    in.command.speed_ref = in.command.id_ref = in.command.iq_ref = std::numeric_limits<float>::quiet_NaN();
+    for (auto& c : in.adc.current) c = 0xFFFF;
+    in.adc.vdc = 0xFFFF;
+    in.adc.fault_inputs = 0xFFFF;
+    in.encoder = 0xFFFFFFFFu;
+    v.push_back({"everything at its maximum, NaN commands", in});
+  }
+  {
+    IsrInput in = base;
+    in.command.speed_ref = -std::numeric_limits<float>::max();
+    in.command.id_ref = in.command.iq_ref = 1.0e-40f;
+    for (auto& c : in.adc.current) c = 0;
+    in.adc.vdc = 0;
+    v.push_back({"everything at zero, extreme finite commands", in});
+  }
+  return v;
+}
+
+// One random hostile input: every field drawn from the hostile values or left as recorded.
+IsrInput random_hostile(const IsrInput& base, uint16_t adc_max, std::mt19937& rng) {
+  const auto all = hostile_inputs(base, adc_max);
+  IsrInput in = base;
+  std::uniform_int_distribution<size_t> pick(0, all.size() - 1);
+  std::bernoulli_distribution take(0.3);
+  const IsrInput& a = all[pick(rng)].second;
+  const IsrInput& b = all[pick(rng)].second;
+  const IsrInput& c = all[pick(rng)].second;
+  if (take(rng)) in.command = a.command;
+  if (take(rng)) in.adc.current[0] = b.adc.current[0];
+  if (take(rng)) in.adc.current[1] = c.adc.current[1];
+  if (take(rng)) in.adc.current[2] = a.adc.current[2];
+  if (take(rng)) in.adc.vdc = b.adc.vdc;
+  if (take(rng)) in.adc.fault_inputs = c.adc.fault_inputs;
+  if (take(rng)) in.encoder = a.encoder;
+  if (take(rng)) in.command.speed_ref = b.command.speed_ref;
+  return in;
+}
+
+const char* state_name(int id) {
+  static const char* const names[] = {"Idle", "Calibrating", "Magnetising", "Running", "Fault"};
+  return id >= 0 && id < 5 ? names[id] : "?";
+}
+
+template <typename B, class Sim>
+struct Build {
+  using Base = B;
+  using Simulation = Sim;
+};
+using FloatBuild = Build<float, afo::host::HilSimulation>;
+using FixedBuild = Build<afo::num::Fixed<24>, afo::host::FixedHilSimulation>;
+
+struct Mode {
+  const char* scenario;
+  int mode;  // -1: the scenario's
+};
+// The four build levels: sensorless, sensored, V/f (on the sensorless run's inputs) and current
+// control (on the sensored run's).
+const std::vector<Mode>& modes() {
+  static const std::vector<Mode> m = {{"default.toml", -1},
+                                      {"sensored_steps.toml", -1},
+                                      {"default.toml", afo::fw::kModeVoltsPerHertz},
+                                      {"sensored_steps.toml", afo::fw::kModeCurrent}};
+  return m;
+}
+constexpr double kSeconds = 0.8;  // calibration, magnetising, running, the speed step at 0.5 s
+
+template <class BuildT>
+class IsrAnyInput : public testing::Test {
+ protected:
+  using C = Counted<typename BuildT::Base>;
+  using Drive = afo::fw::Drive<C>;
+
+  // A drive in a given state, and the recorded inputs that follow it.
+  struct Start {
+    std::string what;
+    Drive drive;
+    size_t next;  // index of the recorded input after the captured state
+  };
+
+  // Records `seconds` of the scenario's closed loop, replays it into the counted drive (which must
+  // match it bit for bit), and captures the drive in every state.
+  void record_and_replay(const std::string& scenario, double seconds, int mode_override) {
+    auto sc = afo::host::load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/" + scenario);
+    if (mode_override >= 0) sc.drive.mode = static_cast<int16_t>(mode_override);
+    typename BuildT::Simulation sim(sc);
+    rec_ = afo::host::record_isrs(sim, static_cast<uint64_t>(std::llround(seconds * sc.drive.board.pwm_frequency)));
+    params_ = afo::fw::make_drive_params<C>(rec_.config);
+    Drive drive(params_, static_cast<int16_t>(rec_.dlog_prescaler));
+    starts_.clear();
+    normal_max_ = 0;
+    size_t mismatches = 0;
+    int last_captured = -1;
+    for (size_t k = 0; k < rec_.inputs.size(); ++k) {
+      const int id = drive.state().id;
+      // The first ISR in each state, and a second one well inside it.
+      if (id != last_captured || (id == afo::fw::kStateRunning && k == rec_.inputs.size() / 2)) {
+        starts_.push_back({std::string(state_name(id)) + " at ISR " + std::to_string(k), drive, k});
+        last_captured = id;
+      }
+      const IsrCost<C> c = run_isr(drive, rec_.inputs[k]);
+      normal_max_ = std::max(normal_max_, c.ops);
+      const auto out = afo::pil::make_output(drive.state(), c.pwm);
+      if (afo::host::comparable_words(out) != afo::host::comparable_words(rec_.outputs[k])) ++mismatches;
+    }
+    ASSERT_EQ(mismatches, 0u) << "the counted firmware must compute exactly what the firmware computes";
+    // Idle after a stop (calibrated) and Fault, from the running drive at the end.
+    Drive stopped = drive;
+    IsrInput stop = rec_.inputs.back();
+    stop.command.run = false;
+    run_isr(stopped, stop);
+    ASSERT_EQ(stopped.state().id, afo::fw::kStateIdle);
+    starts_.push_back({"Idle after a stop", stopped, rec_.inputs.size() - 1});
+    Drive faulted = drive;
+    IsrInput bad = rec_.inputs.back();
+    bad.command.speed_ref = std::numeric_limits<float>::quiet_NaN();
+    run_isr(faulted, bad);
+    ASSERT_EQ(faulted.state().id, afo::fw::kStateFault);
+    starts_.push_back({"Fault", faulted, rec_.inputs.size() - 1});
+  }
+
+  // The most expensive normal ISR of this build over the four modes' runs, plus 5 %.
+  static uint64_t product_budget() {
+    static uint64_t budget = 0;
+    if (budget == 0) {
+      IsrAnyInput probe;
+      uint64_t worst = 0;
+      for (const Mode& m : modes()) {
+        probe.record_and_replay(m.scenario, kSeconds, m.mode);
+        worst = std::max(worst, probe.normal_max_);
+      }
+      budget = worst + worst / 20;
+    }
+    return budget;
+  }
+  void prepare(const std::string& scenario, double seconds, int mode_override = -1) {
+    record_and_replay(scenario, seconds, mode_override);
+    budget_ = product_budget();
+  }
+  void TestBody() override {}
+
+  // Feeds `first` and then `follow` recorded ISRs from `start`; returns the largest count.
+  uint64_t run_from(const Start& start, const IsrInput& first, int follow, std::string& failure) {
+    Drive d = start.drive;
+    uint64_t worst = 0;
+    OpCounter::limit = 20 * budget_;
+    try {
+      for (int j = 0; j <= follow; ++j) {
+        const IsrInput& in = j == 0 ? first : rec_.inputs[std::min(start.next + j, rec_.inputs.size() - 1)];
+        const IsrCost<C> c = run_isr(d, in);
+        worst = std::max(worst, c.ops);
+        for (int k = 0; k < 3; ++k)
+          if (c.pwm.compare[k] > rec_.config.board.pwm_period_counts) failure = "compare value beyond the period";
+        if (!c.pwm.enable)
+          for (int k = 0; k < 3; ++k)
+            if (c.pwm.compare[k] != rec_.config.board.pwm_period_counts / 2) failure = "PWM off without 50 % compares";
+      }
+    } catch (const afo::test::OpLimitExceeded& e) {
+      failure = e.what();
+      worst = OpCounter::limit;
+    }
+    OpCounter::limit = std::numeric_limits<uint64_t>::max();
+    return worst;
+  }
+
+  void check_every_state(const char* scenario) {
+    size_t cases = 0;
+    uint64_t worst = 0;
+    std::string worst_case;
+    std::vector<std::string> states_seen;
+    for (const Start& start : starts_) {
+      states_seen.push_back(start.what);
+      const IsrInput& base = rec_.inputs[start.next];
+      for (const auto& [name, in] : hostile_inputs(base, params_.adc_max)) {
+        std::string failure;
+        const uint64_t ops = run_from(start, in, 4, failure);
+        ++cases;
+        if (ops > worst) {
+          worst = ops;
+          worst_case = start.what + ", " + name;
+        }
+        EXPECT_TRUE(failure.empty()) << scenario << ", " << start.what << ", " << name << ": " << failure;
+        EXPECT_LE(ops, budget_) << scenario << ", " << start.what << ", " << name;
+      }
+      // A stream of random hostile inputs.
+      std::mt19937 rng(12345);
+      Drive d = start.drive;
+      OpCounter::limit = 20 * budget_;
+      for (int j = 0; j < 200; ++j) {
+        const IsrInput in = random_hostile(rec_.inputs[std::min(start.next + j, rec_.inputs.size() - 1)], params_.adc_max, rng);
+        uint64_t ops = 0;
+        try {
+          ops = run_isr(d, in).ops;
+        } catch (const afo::test::OpLimitExceeded& e) {
+          ADD_FAILURE() << scenario << ", " << start.what << ", random hostile ISR " << j << ": " << e.what();
+          break;
+        }
+        ++cases;
+        EXPECT_LE(ops, budget_) << scenario << ", " << start.what << ", random hostile ISR " << j;
+        if (ops > worst) {
+          worst = ops;
+          worst_case = start.what + ", random hostile ISR " + std::to_string(j);
+        }
+      }
+      OpCounter::limit = std::numeric_limits<uint64_t>::max();
+    }
+    std::printf("%s: %zu hostile ISR sequences from %zu states; worst %llu operations (%s), this run's normal worst %llu, "
+                "budget %llu (the build's most expensive normal ISR + 5 %%)\n",
+                scenario, cases, starts_.size(), static_cast<unsigned long long>(worst), worst_case.c_str(),
+                static_cast<unsigned long long>(normal_max_), static_cast<unsigned long long>(budget_));
+    // Every state of the state machine was a starting point.
+    for (const char* s : {"Idle", "Calibrating", "Magnetising", "Running", "Fault"})
+      EXPECT_TRUE(std::any_of(states_seen.begin(), states_seen.end(), [&](const std::string& w) { return w.rfind(s, 0) == 0; }))
+          << scenario << ": no start in state " << s;
+  }
+
+  afo::host::IsrRecording rec_;
+  afo::fw::DriveParams<C> params_;
+  std::vector<Start> starts_;
+  uint64_t normal_max_ = 0, budget_ = 0;
+};
+
+using Builds = testing::Types<FloatBuild, FixedBuild>;
+class BuildName {
+ public:
+  template <typename S>
+  static std::string GetName(int) {
+    return std::is_same_v<S, FloatBuild> ? "Float" : "Q24";
+  }
+};
+TYPED_TEST_SUITE(IsrAnyInput, Builds, BuildName);
+
+TYPED_TEST(IsrAnyInput, SensorlessEveryStateEveryField) {
+  this->prepare("default.toml", kSeconds);
+  if (this->HasFatalFailure()) return;
+  this->check_every_state("default.toml (sensorless)");
+}
+
+TYPED_TEST(IsrAnyInput, SensoredEveryStateEveryField) {
+  this->prepare("sensored_steps.toml", kSeconds);
+  if (this->HasFatalFailure()) return;
+  this->check_every_state("sensored_steps.toml (sensored)");
+}
+
+// Build levels 1 and 2 on the same run: open-loop V/f (the angle integrated from the command:
+// a NaN or 1e30 speed command once made wrap_pi loop for ever) and current control.
+TYPED_TEST(IsrAnyInput, VoltsPerHertzEveryStateEveryField) {
+  this->prepare("default.toml", kSeconds, afo::fw::kModeVoltsPerHertz);
+  if (this->HasFatalFailure()) return;
+  this->check_every_state("default.toml in V/f mode");
+}
+
+TYPED_TEST(IsrAnyInput, CurrentModeEveryStateEveryField) {
+  this->prepare("sensored_steps.toml", kSeconds, afo::fw::kModeCurrent);
+  if (this->HasFatalFailure()) return;
+  this->check_every_state("sensored_steps.toml in current mode");
+}
+
+}  // namespace
