@@ -6,8 +6,8 @@
 // every scalar operation of the ISR (Drive<T>::on_pwm_interrupt, DLOG record included). A
 // closed-loop run is recorded ISR by ISR (the PIL recording of hal_host/isr_recorder.h) and
 // replayed into the counted drive, which must reproduce the recorded outputs bit for bit. The
-// budget is one figure per build: the most expensive ISR of the normal runs of every mode below
-// (the sensored speed loop's, with the observer alongside), plus 5 %. From copies of the drive in each
+// budget is one figure per build: the most expensive ISR of the normal runs of every mode and of
+// the two heaviest paper scenarios (modes() below), plus 5 %. From copies of the drive in each
 // state, every hostile input is fed to one ISR, followed by four recorded ones (a corrupted value
 // may stay in the state), and a seeded stream of 200 random hostile ISRs follows; every ISR must
 // stay within the budget, and a count of 20 budgets aborts the ISR (a loop that does not end fails
@@ -19,11 +19,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "counted_scalar.h"
+#include "hostile_inputs.h"
 #include "firmware/isr.h"
 #include "hal_host/isr_recorder.h"
 #include "hal_host/scenario.h"
@@ -33,6 +35,8 @@ namespace {
 using afo::fw::DriveCommand;
 using afo::hal::AdcFrame;
 using afo::pil::IsrInput;
+using afo::test::hostile_inputs;
+using afo::test::random_hostile;
 using afo::test::Counted;
 using afo::test::OpCounter;
 
@@ -70,86 +74,6 @@ IsrCost<C> run_isr(afo::fw::Drive<C>& drive, const IsrInput& in) {
   return c;
 }
 
-// The hostile variants of one recorded input: each field in turn, then all at once.
-std::vector<std::pair<std::string, IsrInput>> hostile_inputs(const IsrInput& base, uint16_t adc_max) {
-  const float inf = std::numeric_limits<float>::infinity();
-  const std::vector<std::pair<const char*, float>> floats = {
-      {"NaN", std::numeric_limits<float>::quiet_NaN()}, {"+inf", inf}, {"-inf", -inf},
-      {"+denormal", 1.0e-40f}, {"-denormal", -1.0e-40f}, {"FLT_MIN", std::numeric_limits<float>::min()},
-      {"+FLT_MAX", std::numeric_limits<float>::max()}, {"-FLT_MAX", -std::numeric_limits<float>::max()},
-      {"+1e30", 1.0e30f}, {"-1e30", -1.0e30f}, {"0", 0.0f}};
-  const std::vector<uint16_t> codes = {0, 1, static_cast<uint16_t>(adc_max / 2), static_cast<uint16_t>(adc_max - 1), adc_max,
-                                       static_cast<uint16_t>(adc_max + 1), 0x7FFF, 0x8000, 0xFFFF};
-  std::vector<std::pair<std::string, IsrInput>> v;
-  const char* names[3] = {"speed_ref", "id_ref", "iq_ref"};
-  for (int f = 0; f < 3; ++f)
-    for (const auto& [name, x] : floats) {
-      IsrInput in = base;
-      (f == 0 ? in.command.speed_ref : f == 1 ? in.command.id_ref : in.command.iq_ref) = x;
-      v.push_back({std::string(names[f]) + "=" + name, in});
-    }
-  for (int b = 0; b < 3; ++b) {
-    IsrInput in = base;
-    bool& field = b == 0 ? in.command.run : b == 1 ? in.command.rs_adaptation : in.command.clear_fault;
-    field = !field;
-    v.push_back({std::string(b == 0 ? "run" : b == 1 ? "rs_adaptation" : "clear_fault") + " toggled", in});
-  }
-  for (int k = 0; k < 4; ++k)
-    for (uint16_t c : codes) {
-      IsrInput in = base;
-      (k < 3 ? in.adc.current[k] : in.adc.vdc) = c;
-      v.push_back({(k < 3 ? "current[" + std::to_string(k) + "]" : std::string("vdc")) + "=" + std::to_string(c), in});
-    }
-  for (uint16_t bits : {uint16_t(1), uint16_t(0xFFFE), uint16_t(0xFFFF)}) {
-    IsrInput in = base;
-    in.adc.fault_inputs = bits;
-    v.push_back({"fault_inputs=" + std::to_string(bits), in});
-  }
-  for (uint32_t e : {0u, 1u, 0x7FFFFFFFu, 0x80000000u, 0xFFFFFFFFu, base.encoder + 0x80000000u, base.encoder + 12345u}) {
-    IsrInput in = base;
-    in.encoder = e;
-    v.push_back({"encoder=" + std::to_string(e), in});
-  }
-  {
-    IsrInput in = base;
-    in.command.speed_ref = in.command.id_ref = in.command.iq_ref = std::numeric_limits<float>::quiet_NaN();
-    for (auto& c : in.adc.current) c = 0xFFFF;
-    in.adc.vdc = 0xFFFF;
-    in.adc.fault_inputs = 0xFFFF;
-    in.encoder = 0xFFFFFFFFu;
-    v.push_back({"everything at its maximum, NaN commands", in});
-  }
-  {
-    IsrInput in = base;
-    in.command.speed_ref = -std::numeric_limits<float>::max();
-    in.command.id_ref = in.command.iq_ref = 1.0e-40f;
-    for (auto& c : in.adc.current) c = 0;
-    in.adc.vdc = 0;
-    v.push_back({"everything at zero, extreme finite commands", in});
-  }
-  return v;
-}
-
-// One random hostile input: every field drawn from the hostile values or left as recorded.
-IsrInput random_hostile(const IsrInput& base, uint16_t adc_max, std::mt19937& rng) {
-  const auto all = hostile_inputs(base, adc_max);
-  IsrInput in = base;
-  std::uniform_int_distribution<size_t> pick(0, all.size() - 1);
-  std::bernoulli_distribution take(0.3);
-  const IsrInput& a = all[pick(rng)].second;
-  const IsrInput& b = all[pick(rng)].second;
-  const IsrInput& c = all[pick(rng)].second;
-  if (take(rng)) in.command = a.command;
-  if (take(rng)) in.adc.current[0] = b.adc.current[0];
-  if (take(rng)) in.adc.current[1] = c.adc.current[1];
-  if (take(rng)) in.adc.current[2] = a.adc.current[2];
-  if (take(rng)) in.adc.vdc = b.adc.vdc;
-  if (take(rng)) in.adc.fault_inputs = c.adc.fault_inputs;
-  if (take(rng)) in.encoder = a.encoder;
-  if (take(rng)) in.command.speed_ref = b.command.speed_ref;
-  return in;
-}
-
 const char* state_name(int id) {
   static const char* const names[] = {"Idle", "Calibrating", "Magnetising", "Running", "Fault"};
   return id >= 0 && id < 5 ? names[id] : "?";
@@ -165,18 +89,23 @@ using FixedBuild = Build<afo::num::Fixed<24>, afo::host::FixedHilSimulation>;
 
 struct Mode {
   const char* scenario;
-  int mode;  // -1: the scenario's
+  int mode;        // -1: the scenario's
+  double seconds;
 };
-// The four build levels: sensorless, sensored, V/f (on the sensorless run's inputs) and current
-// control (on the sensored run's).
+constexpr double kSeconds = 0.8;  // calibration, magnetising, running, the speed step at 0.5 s
+// The normal runs that set the budget: the four build levels (sensorless, sensored, V/f on the
+// sensorless run's inputs, current control on the sensored run's) and the two heaviest paper
+// scenarios (switching inverter with dead-time compensation, Rs adaptation from 0.5 s and the
+// reversal through zero at 3 s; field weakening at 250 rad/s).
 const std::vector<Mode>& modes() {
-  static const std::vector<Mode> m = {{"default.toml", -1},
-                                      {"sensored_steps.toml", -1},
-                                      {"default.toml", afo::fw::kModeVoltsPerHertz},
-                                      {"sensored_steps.toml", afo::fw::kModeCurrent}};
+  static const std::vector<Mode> m = {{"default.toml", -1, kSeconds},
+                                      {"sensored_steps.toml", -1, kSeconds},
+                                      {"default.toml", afo::fw::kModeVoltsPerHertz, kSeconds},
+                                      {"sensored_steps.toml", afo::fw::kModeCurrent, kSeconds},
+                                      {"paper_fig12_reversal_3.toml", -1, 3.5},
+                                      {"paper_fig15_reversal_250_fw.toml", -1, 3.5}};
   return m;
 }
-constexpr double kSeconds = 0.8;  // calibration, magnetising, running, the speed step at 0.5 s
 
 template <class BuildT>
 class IsrAnyInput : public testing::Test {
@@ -211,12 +140,17 @@ class IsrAnyInput : public testing::Test {
         starts_.push_back({std::string(state_name(id)) + " at ISR " + std::to_string(k), drive, k});
         last_captured = id;
       }
+      const Drive before = drive;
       const IsrCost<C> c = run_isr(drive, rec_.inputs[k]);
-      normal_max_ = std::max(normal_max_, c.ops);
+      if (c.ops > normal_max_) {
+        normal_max_ = c.ops;
+        worst_start_.reset(new Start{"Running before the run's most expensive ISR, " + std::to_string(k), before, k});
+      }
       const auto out = afo::pil::make_output(drive.state(), c.pwm);
       if (afo::host::comparable_words(out) != afo::host::comparable_words(rec_.outputs[k])) ++mismatches;
     }
     ASSERT_EQ(mismatches, 0u) << "the counted firmware must compute exactly what the firmware computes";
+    if (worst_start_) starts_.push_back(*worst_start_);
     // Idle after a stop (calibrated) and Fault, from the running drive at the end.
     Drive stopped = drive;
     IsrInput stop = rec_.inputs.back();
@@ -239,7 +173,7 @@ class IsrAnyInput : public testing::Test {
       IsrAnyInput probe;
       uint64_t worst = 0;
       for (const Mode& m : modes()) {
-        probe.record_and_replay(m.scenario, kSeconds, m.mode);
+        probe.record_and_replay(m.scenario, m.seconds, m.mode);
         worst = std::max(worst, probe.normal_max_);
       }
       budget = worst + worst / 20;
@@ -330,6 +264,7 @@ class IsrAnyInput : public testing::Test {
   afo::host::IsrRecording rec_;
   afo::fw::DriveParams<C> params_;
   std::vector<Start> starts_;
+  std::unique_ptr<Start> worst_start_;
   uint64_t normal_max_ = 0, budget_ = 0;
 };
 
@@ -367,6 +302,14 @@ TYPED_TEST(IsrAnyInput, CurrentModeEveryStateEveryField) {
   this->prepare("sensored_steps.toml", kSeconds, afo::fw::kModeCurrent);
   if (this->HasFatalFailure()) return;
   this->check_every_state("sensored_steps.toml in current mode");
+}
+
+// The heaviest ISRs of the product: late in Fig. 12 (switching inverter, dead-time compensation,
+// Rs adaptation, after the reversal).
+TYPED_TEST(IsrAnyInput, Fig12EveryStateEveryField) {
+  this->prepare("paper_fig12_reversal_3.toml", 3.5);
+  if (this->HasFatalFailure()) return;
+  this->check_every_state("paper_fig12_reversal_3.toml");
 }
 
 }  // namespace

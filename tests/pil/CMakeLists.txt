@@ -54,6 +54,19 @@ if(TARGET afo_pil_m4_image)
 endif()
 gtest_discover_tests(test_pil DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "pil" TIMEOUT 900)
 
+# Hostile inputs on the Cortex-M4F: the ISR within its instruction budget for any input (float, Q24).
+add_executable(test_pil_hostile ${CMAKE_CURRENT_LIST_DIR}/test_pil_hostile.cpp)
+target_link_libraries(test_pil_hostile PRIVATE afo_pil_recorder GTest::gtest_main afo_warnings)
+target_compile_definitions(test_pil_hostile PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  AFO_PIL_HOST_REPLAY="$<TARGET_FILE:afo-pil-replay-host>"
+  AFO_PIL_HOST_REPLAY_FIXED="$<TARGET_FILE:afo-pil-replay-host-fixed>" AFO_PIL_M4_FIXED_ELF="${AFO_PIL_M4_FIXED_ELF}"
+  AFO_PIL_M4_ELF="${AFO_PIL_M4_ELF}" AFO_QEMU_ARM="${AFO_QEMU_ARM_HOST_SIDE}")
+add_dependencies(test_pil_hostile afo-pil-replay-host afo-pil-replay-host-fixed)
+if(TARGET afo_pil_m4_image)
+  add_dependencies(test_pil_hostile afo_pil_m4_image afo_pil_m4_fixed_image)
+endif()
+gtest_discover_tests(test_pil_hostile DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "pil" TIMEOUT 900)
+
 # afo-pil-bench: instruction counts, size and stack of the M4 image (for make bench).
 find_program(AFO_ARM_SIZE_HOST_SIDE arm-none-eabi-size)
 add_executable(afo-pil-bench ${CMAKE_CURRENT_LIST_DIR}/pil_bench.cpp)
