@@ -41,9 +41,16 @@ struct FaultRun {
   bool pwm_on_at_trip = false;                 // gates enabled right after the tripping ISR
   uint32_t overrun_ticks = 0;                  // DriveState::overrun_ticks at the end
   double rs_clamp_start = -1.0;                // [s] start of the last stretch with rs at_limit and adaptation on
+  double vdc_peak = 0.0;                       // max true DC link [V]
+  double speed_peak = 0.0;                     // max |omega_m| [rad/s mech]
+  double speed_end = 0.0;                      // mean omega_m over the last 0.2 s [rad/s mech]
+  double current_peak_before_trip = 0.0;       // max |i_phase| before any trip [A]
+  double speed_ref_end = 0.0;                  // the firmware's speed reference at the end [rad/s mech]
 };
 
-FaultRun run_fault(const std::string& file) {
+// event_time: for a scenario whose fault is in its own profiles (a speed command, a braking, a
+// jammed rotor) rather than a [[fault]] table, the time it starts [s].
+FaultRun run_fault(const std::string& file, double event_time = -1.0) {
   FaultRun r;
   r.scenario = afo::host::load_scenario(source_path(file));
   HilSimulation sim(r.scenario);
@@ -57,6 +64,7 @@ FaultRun run_fault(const std::string& file) {
     const auto& x = sim.plant().truth();
     const auto& st = sim.drive().state();
     if (r.injected < 0.0 && sim.injection_time() >= 0.0) r.injected = sim.injection_time();
+    if (r.injected < 0.0 && event_time >= 0.0 && t >= event_time - 0.5 * period) r.injected = event_time;
     if (r.trip < 0.0 && st.fault != afo::fw::kFaultNone) {
       r.trip = t;
       r.fault = st.fault;
@@ -75,6 +83,10 @@ FaultRun run_fault(const std::string& file) {
     if (r.vdc_above < 0.0 && x.vdc > prot.vdc_max + vdc_lsb) r.vdc_above = t;
     double ipk = 0.0;
     for (double i : x.i_phase) ipk = std::max(ipk, std::fabs(i));
+    r.vdc_peak = std::max(r.vdc_peak, x.vdc);
+    r.speed_peak = std::max(r.speed_peak, std::fabs(x.omega_m));
+    if (t > r.scenario.duration - 0.2) r.speed_end += x.omega_m * period / 0.2;
+    if (r.trip < 0.0) r.current_peak_before_trip = std::max(r.current_peak_before_trip, ipk);
     if (r.trip >= 0.0 && t > r.trip + 0.5 * period) {
       r.peak_after = std::max(r.peak_after, ipk);
       r.pwm_on_after = r.pwm_on_after || sim.hal().active_command().enable;
@@ -90,6 +102,7 @@ FaultRun run_fault(const std::string& file) {
   const double rs_hat = afo::num::to_float(st.observer.rs.estimate) * sim.drive().params().base.impedance;
   r.rs_rel_error_end = std::fabs(rs_hat / sim.plant().truth().rs - 1.0);
   r.snapshot_count = st.snapshot_count;
+  r.speed_ref_end = afo::num::to_float(st.speed_ref) * sim.drive().params().base.mech_speed;
   r.overrun_ticks = st.overrun_ticks;
   const int newest = (st.snapshot_head + afo::fw::kSnapshotLength - 1) % afo::fw::kSnapshotLength;
   for (int k = 0; k < 3; ++k)
@@ -222,6 +235,93 @@ TEST(Faults, RsDriftIsTrackedWithoutATrip) {
   EXPECT_LT(r.rs_rel_error_end, 0.01) << "rs_hat follows rs_true after the ramp";
 }
 
+// --- the faults the drive must survive: it trips, or it limits ------------------------------
+
+// Checks of a DC-link trip: not before the true link is within one ADC count of the limit, and
+// within two periods of it being one count beyond (the detection is the sample that crosses).
+void expect_dc_link_crossing(const FaultRun& r, double near, double beyond) {
+  ASSERT_GE(near, 0.0) << "the link never came near the limit";
+  EXPECT_GE(r.trip, near);
+  if (beyond >= 0.0) {
+    EXPECT_LE(r.trip - beyond, 2.0e-4 + 1e-9);
+  }
+}
+
+TEST(Faults, RegenerativeBrakingWithoutChopperTripsOvervoltage) {
+  // Braking the 2.2 kW motor from 220 rad/s at its torque limit returns the rotor's energy
+  // (0.5 J w^2 = 150 J) to its 470 uF link, which the rectifier cannot discharge: it rises above
+  // vdc_max (760 V). After the trip the machine's EMF still charges it through the diodes, briefly.
+  const FaultRun r = run_fault("scenarios/fault_regen_overvoltage.toml", 2.0);
+  std::printf("regenerative braking: link peak %.1f V\n", r.vdc_peak);
+  expect_safe_trip(r, afo::fw::kFaultOvervoltage, 0.1);
+  expect_dc_link_crossing(r, r.vdc_near_max, r.vdc_above);
+  EXPECT_LT(r.vdc_peak, r.scenario.plant.sensors.vdc_full_scale) << "the link stays within the ADC's range after the trip";
+}
+
+TEST(Faults, RegenerativeBrakingWithChopperDoesNotTrip) {
+  // The nearest non-fault: the same braking with a braking chopper (50 ohm from 700 V).
+  const FaultRun r = run_fault("scenarios/fault_regen_braking_chopper.toml", 2.0);
+  std::printf("braking with chopper: link peak %.1f V, speed at the end %.2f rad/s\n", r.vdc_peak, r.speed_end);
+  EXPECT_EQ(r.fault, 0);
+  EXPECT_LT(r.vdc_peak, r.scenario.drive.protection.vdc_max);
+  EXPECT_LT(std::fabs(r.speed_end), 1.0) << "braked to standstill";
+  EXPECT_FALSE(r.non_finite);
+}
+
+TEST(Faults, LossOfTheDcSupplyTripsUndervoltageWhenTheLinkCrossesTheLimit) {
+  // 100 rad/s at rated load (about 150 W) from 470 uF: the link falls from 537 V to vdc_min
+  // (268.5 V) as the capacitor's 51 J are used up.
+  const FaultRun r = run_fault("scenarios/fault_dc_loss.toml");
+  expect_safe_trip(r, afo::fw::kFaultUndervoltage, 1.0);
+  expect_dc_link_crossing(r, r.vdc_near_min, r.vdc_below);
+}
+
+TEST(Faults, SaturatingCurrentSensorTripsOnTheCurrentSum) {
+  // Phase a reads at most 0.6 A while its current peaks at about 1.1 A: the residual exceeds the
+  // current-sum threshold (0.125 A + 5 % of the largest phase current) while |i_a| is above about
+  // 0.78 A, and current_sum_time (1 ms) later the drive trips. Bound: half an electrical period
+  // (omega_e ~ 43 rad/s: 73 ms) for |i_a| to get there, plus 1 ms. The clipped code is constant
+  // only from the first clipped sample, one sample fewer than the count, so the channel is not
+  // named: code 14.
+  const FaultRun r = run_fault("scenarios/fault_current_saturation.toml");
+  expect_safe_trip(r, afo::fw::kFaultCurrentSensor, 74e-3);
+}
+
+TEST(Faults, SpeedCommandBeyondTheLimitIsLimitedToMaxSpeed) {
+  // 1000 rad/s asked: the firmware's reference is max_speed (300 rad/s). At 537 V with this load
+  // the voltage limit holds the rotor below it (259 rad/s measured): the drive runs there, which is
+  // not a stall (firmware/protection/stall.h), and stays below the overspeed threshold.
+  const FaultRun r = run_fault("scenarios/fault_speed_command_beyond_limit.toml", 1.0);
+  const double max_speed = r.scenario.drive.motor.max_speed;
+  std::printf("speed command beyond the limit: reference %.1f rad/s, peak %.1f rad/s, end %.1f rad/s (max_speed %.0f)\n",
+              r.speed_ref_end, r.speed_peak, r.speed_end, max_speed);
+  EXPECT_EQ(r.fault, 0);
+  EXPECT_NEAR(r.speed_ref_end, max_speed, 1e-3 * max_speed) << "the command is clamped to max_speed";
+  EXPECT_LE(r.speed_end, max_speed);
+  EXPECT_LT(r.speed_peak, r.scenario.drive.protection.overspeed);
+  EXPECT_FALSE(r.non_finite);
+}
+
+TEST(Faults, LockedRotorTripsStall) {
+  // A jammed machine: the speed loop reaches its torque limit and the rotor does not move; the
+  // stall rule trips stall_time (0.5 s) after the torque reaches the limit.
+  const FaultRun r = run_fault("scenarios/fault_locked_rotor.toml", 0.3);
+  expect_safe_trip(r, afo::fw::kFaultStall, 1.0);
+  EXPECT_GE(r.trip - r.injected, r.scenario.drive.protection.stall_time);
+  EXPECT_LT(r.speed_peak, 0.1) << "the rotor stayed locked";
+}
+
+TEST(Faults, OverloadForAMinuteRunsWithinTheCurrentLimit) {
+  // 1.5 x rated torque for 60 s: inside the torque limit (2 x rated), so the drive holds the
+  // speed; there is no thermal (I^2 t) model, so nothing trips (docs/reliability.md, not done).
+  const FaultRun r = run_fault("scenarios/fault_overload_minute.toml");
+  std::printf("overload for a minute: peak phase current %.3f A (max_current %.2f A), speed at the end %.2f rad/s\n",
+              r.current_peak_before_trip, r.scenario.drive.motor.max_current, r.speed_end);
+  EXPECT_EQ(r.fault, 0);
+  EXPECT_LE(r.current_peak_before_trip, 1.02 * r.scenario.drive.motor.max_current);
+  EXPECT_NEAR(r.speed_end, 20.0, 1.0);
+}
+
 // --- the reader ---------------------------------------------------------------------------
 
 std::string write(const std::string& name, const std::string& body) {
@@ -276,7 +376,32 @@ TEST(FaultReader, ReadsEveryKind) {
   EXPECT_DOUBLE_EQ(s.plant.rs_drift_t1, 1.6);
 }
 
+TEST(FaultReader, ReadsTheSupplyLossAndSensorSaturation) {
+  const std::string path = write("loss_and_saturation",
+                                 "[inverter.dc_link]\nstiff = false\n"
+                                 "[[fault]]\nkind = \"current_saturation\"\ntime = 0.5\nchannel = \"c\"\nlimit = 1.2\n"
+                                 "[[fault]]\nkind = \"dc_loss\"\ntime = 0.7\n");
+  const Scenario s = afo::host::load_scenario(path);
+  ASSERT_EQ(s.faults.size(), 2u);
+  using K = afo::host::FaultEvent::Kind;
+  EXPECT_EQ(s.faults[0].kind, K::current_saturation);
+  EXPECT_EQ(s.faults[0].channel, 2);
+  EXPECT_DOUBLE_EQ(s.faults[0].value, 1.2);
+  EXPECT_EQ(s.faults[1].kind, K::dc_loss);
+  EXPECT_DOUBLE_EQ(s.faults[1].time, 0.7);
+}
+
 TEST(FaultReader, RejectsBadTables) {
+  expect_rejected("stiff_loss", "[[fault]]\nkind = \"dc_loss\"\ntime = 1.0\n", "fault[0].kind", "finite DC link");
+  expect_rejected("loss_no_rectifier", "[inverter.dc_link]\nstiff = false\nrectifier = false\n[[fault]]\nkind = \"dc_loss\"\ntime = 1.0\n",
+                  "fault[0].kind", "rectifier");
+  expect_rejected("saturation_beyond_full_scale",
+                  "[[fault]]\nkind = \"current_saturation\"\ntime = 1.0\nchannel = \"a\"\nlimit = 5.0\n", "fault[0].limit",
+                  "below the current full scale");
+  expect_rejected("saturation_no_limit", "[[fault]]\nkind = \"current_saturation\"\ntime = 1.0\nchannel = \"a\"\n",
+                  "fault[0].limit", "");
+  expect_rejected("saturation_negative", "[[fault]]\nkind = \"current_saturation\"\ntime = 1.0\nchannel = \"b\"\nlimit = -1.0\n",
+                  "fault[0].limit", "must be positive");
   expect_rejected("bad_kind", "[[fault]]\nkind = \"meteor\"\ntime = 1.0\n", "fault[0].kind", "must be one of");
   expect_rejected("no_time", "[[fault]]\nkind = \"open_phase\"\nphase = \"a\"\n", "fault[0].time", "");
   expect_rejected("negative_time", "[[fault]]\nkind = \"open_phase\"\ntime = -1.0\nphase = \"a\"\n", "fault[0].time",

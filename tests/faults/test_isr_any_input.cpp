@@ -19,7 +19,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <memory>
+#include <tuple>
 #include <random>
 #include <string>
 #include <vector>
@@ -123,10 +125,17 @@ class IsrAnyInput : public testing::Test {
   // Records `seconds` of the scenario's closed loop, replays it into the counted drive (which must
   // match it bit for bit), and captures the drive in every state.
   void record_and_replay(const std::string& scenario, double seconds, int mode_override) {
-    auto sc = afo::host::load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/" + scenario);
-    if (mode_override >= 0) sc.drive.mode = static_cast<int16_t>(mode_override);
-    typename BuildT::Simulation sim(sc);
-    rec_ = afo::host::record_isrs(sim, static_cast<uint64_t>(std::llround(seconds * sc.drive.board.pwm_frequency)));
+    // The closed-loop recordings, made once per process (the budget and the cases share them).
+    static std::map<std::tuple<std::string, int, double>, afo::host::IsrRecording> recordings;
+    const auto key = std::make_tuple(scenario, mode_override, seconds);
+    if (!recordings.count(key)) {
+      auto sc = afo::host::load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/" + scenario);
+      if (mode_override >= 0) sc.drive.mode = static_cast<int16_t>(mode_override);
+      typename BuildT::Simulation sim(sc);
+      recordings[key] =
+          afo::host::record_isrs(sim, static_cast<uint64_t>(std::llround(seconds * sc.drive.board.pwm_frequency)));
+    }
+    rec_ = recordings[key];
     params_ = afo::fw::make_drive_params<C>(rec_.config);
     Drive drive(params_, static_cast<int16_t>(rec_.dlog_prescaler));
     starts_.clear();
@@ -278,38 +287,27 @@ class BuildName {
 };
 TYPED_TEST_SUITE(IsrAnyInput, Builds, BuildName);
 
-TYPED_TEST(IsrAnyInput, SensorlessEveryStateEveryField) {
-  this->prepare("default.toml", kSeconds);
-  if (this->HasFatalFailure()) return;
-  this->check_every_state("default.toml (sensorless)");
-}
-
-TYPED_TEST(IsrAnyInput, SensoredEveryStateEveryField) {
-  this->prepare("sensored_steps.toml", kSeconds);
-  if (this->HasFatalFailure()) return;
-  this->check_every_state("sensored_steps.toml (sensored)");
-}
-
-// Build levels 1 and 2 on the same run: open-loop V/f (the angle integrated from the command:
-// a NaN or 1e30 speed command once made wrap_pi loop for ever) and current control.
-TYPED_TEST(IsrAnyInput, VoltsPerHertzEveryStateEveryField) {
-  this->prepare("default.toml", kSeconds, afo::fw::kModeVoltsPerHertz);
-  if (this->HasFatalFailure()) return;
-  this->check_every_state("default.toml in V/f mode");
-}
-
-TYPED_TEST(IsrAnyInput, CurrentModeEveryStateEveryField) {
-  this->prepare("sensored_steps.toml", kSeconds, afo::fw::kModeCurrent);
-  if (this->HasFatalFailure()) return;
-  this->check_every_state("sensored_steps.toml in current mode");
-}
-
-// The heaviest ISRs of the product: late in Fig. 12 (switching inverter, dead-time compensation,
-// Rs adaptation, after the reversal).
-TYPED_TEST(IsrAnyInput, Fig12EveryStateEveryField) {
-  this->prepare("paper_fig12_reversal_3.toml", 3.5);
-  if (this->HasFatalFailure()) return;
-  this->check_every_state("paper_fig12_reversal_3.toml");
+// One test per build (the budget comes from six closed-loop recordings, two of them with the
+// switching inverter: computed once): sensorless, sensored, V/f (the angle integrated from the
+// command: a NaN or 1e30 speed command once made wrap_pi loop for ever), current control, and the
+// heaviest ISRs of the product, late in Fig. 12 (dead-time compensation, Rs adaptation, after the
+// reversal).
+TYPED_TEST(IsrAnyInput, EveryModeEveryStateEveryField) {
+  const struct {
+    const char* scenario;
+    int mode;
+    double seconds;
+    const char* what;
+  } cases[] = {{"default.toml", -1, kSeconds, "default.toml (sensorless)"},
+               {"sensored_steps.toml", -1, kSeconds, "sensored_steps.toml (sensored)"},
+               {"default.toml", afo::fw::kModeVoltsPerHertz, kSeconds, "default.toml in V/f mode"},
+               {"sensored_steps.toml", afo::fw::kModeCurrent, kSeconds, "sensored_steps.toml in current mode"},
+               {"paper_fig12_reversal_3.toml", -1, 3.5, "paper_fig12_reversal_3.toml"}};
+  for (const auto& c : cases) {
+    this->prepare(c.scenario, c.seconds, c.mode);
+    if (this->HasFatalFailure()) return;
+    this->check_every_state(c.what);
+  }
 }
 
 }  // namespace

@@ -126,14 +126,15 @@ class Tree:
         self.backup_dir = os.path.join(build_dir, "mutation-backup")
         self.journal = os.path.join(self.backup_dir, "journal.json")
 
-    def recover(self):
+    def recover(self, announce=True):
         if not os.path.exists(self.journal):
             return
         with open(self.journal) as f:
             saved = json.load(f)
         for rel, copy in saved.items():
             shutil.copyfile(copy, os.path.join(ROOT, rel))
-            print(f"mutate.py: restored {rel} from an interrupted run", file=sys.stderr)
+            if announce:
+                print(f"mutate.py: restored {rel} from an interrupted run", file=sys.stderr)
         os.remove(self.journal)
 
     def save(self, rel):
@@ -146,7 +147,7 @@ class Tree:
         os.replace(tmp, self.journal)  # the journal names the copy only once the copy exists
 
     def restore(self):
-        self.recover()
+        self.recover(announce=False)
 
 
 def run(cmd, log):

@@ -227,7 +227,7 @@ inline bool control_step(const DriveParams<T>& p, DriveState<T>& s, uint32_t enc
       const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
       const T t_hi = num::min_of(p.torque_limit, k_t * iq_hi);
       s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r, t_lo, t_hi);
-      if (protection::stall_check(p, s, t_lo, t_hi)) return false;
+      if (protection::stall_check(p, s, num::min_of(p.torque_limit, k_t * iq_current_max))) return false;
     }
     iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
     iq_ref = num::clamp(iq_ref, iq_lo, iq_hi);

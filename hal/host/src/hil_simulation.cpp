@@ -47,6 +47,16 @@ void BasicHilSimulation<T>::step() {
       case K::dc_sag:
       case K::dc_surge: plant_->set_dc_source_voltage(f.value); break;
       case K::isr_overrun: hal_->overrun_next_isr(f.value); break;
+      case K::dc_loss: plant_->set_dc_source_voltage(0.0); break;
+      case K::current_saturation: {
+        // The codes of +-limit around the converter's zero code (2^(bits-1), bipolar).
+        const auto& sensors = scenario_.plant.sensors;
+        const double half = std::ldexp(1.0, sensors.adc_bits - 1);
+        const double counts = f.value / sensors.current_full_scale * half;
+        hal_->saturate_current_channel(f.channel, static_cast<uint16_t>(std::ceil(half - counts)),
+                                       static_cast<uint16_t>(std::floor(half + counts)));
+        break;
+      }
       case K::load_step:
       case K::rs_drift: break;  // in the plant configuration
     }

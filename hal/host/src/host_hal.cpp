@@ -9,7 +9,7 @@ namespace afo::host {
 afo::hal::AdcFrame HostHal::read_adc() {
   const afo::plant::AdcSample s = plant_.sample_adc();
   afo::hal::AdcFrame f{};
-  for (int k = 0; k < 3; ++k) f.current[k] = s.current[k];
+  for (int k = 0; k < 3; ++k) f.current[k] = std::clamp(s.current[k], clip_lo_[k], clip_hi_[k]);
   f.vdc = s.vdc;
   // Hardware overcurrent comparator on the true phase currents (trip-zone input on target).
   const auto& i = plant_.truth().i_phase;

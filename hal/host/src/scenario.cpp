@@ -151,9 +151,23 @@ FaultEvent read_fault(const TableView& t, Scenario& s, bool& rs_drift_given) {
     // The ISR at `time` takes this long on the HAL's simulated clock (hal_host/host_hal.h).
     f.value = t.positive("duration", "s");
     if (f.value > 1.0) t.fail("duration", "must be at most 1 s (the 32-bit tick counter of the ISR deadline)");
+  } else if (kind == "dc_loss") {
+    // The supply is lost: the source behind the rectifier goes to 0 V, the capacitor discharges
+    // into the inverter.
+    f.kind = K::dc_loss;
+    if (dc.stiff) t.fail("kind", "acts through the finite DC link: needs inverter.dc_link.stiff = false");
+    if (!dc.rectifier) t.fail("kind", "needs the rectifier (inverter.dc_link.rectifier = true): a 0 V source without it is a short");
+  } else if (kind == "current_saturation") {
+    // The channel's sensor saturates: its reading is limited to +-limit (the code of that current
+    // around the converter's zero code).
+    f.kind = K::current_saturation;
+    f.channel = read_phase(t, "channel");
+    f.value = t.positive("limit", "A");
+    if (!(f.value < s.plant.sensors.current_full_scale))
+      t.fail("limit", "must be below the current full scale (sensors.current_full_scale)");
   } else {
     t.fail("kind", "must be one of open_phase, current_offset_step, current_gain_step, adc_stuck, dc_sag, dc_surge, "
-                   "load_step, rs_drift, isr_overrun");
+                   "dc_loss, current_saturation, load_step, rs_drift, isr_overrun");
   }
   return f;
 }
@@ -171,6 +185,8 @@ const char* fault_kind_name(FaultEvent::Kind kind) {
     case FaultEvent::Kind::load_step: return "load_step";
     case FaultEvent::Kind::rs_drift: return "rs_drift";
     case FaultEvent::Kind::isr_overrun: return "isr_overrun";
+    case FaultEvent::Kind::dc_loss: return "dc_loss";
+    case FaultEvent::Kind::current_saturation: return "current_saturation";
   }
   return "unknown";
 }

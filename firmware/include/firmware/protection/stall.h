@@ -6,6 +6,10 @@
 //              accelerating drive is not stalled. This also catches an estimator that has lost
 //              the rotor while its own signals stay consistent (a demagnetised machine driven away
 //              by an overhauling load looks like an R-L load to the observer).
+//              The limit is the torque the current limit allows (and torque_limit), not the
+//              smaller one the voltage allows above base speed: a drive held at its top speed by
+//              the DC link, short of a higher reference, runs; it is not stalled
+//              (scenarios/fault_speed_command_beyond_limit.toml).
 // Runs once per speed-loop step, after the speed PI.
 #include "firmware/protection/trip.h"
 #include "numeric/scalar.h"
@@ -18,15 +22,17 @@ struct DriveParams;
 
 namespace protection {
 
-// t_lo, t_hi: the torque limits the speed PI ran with. Returns true if it tripped.
+// torque_max: the torque the current limit allows now (> 0, either direction). Returns true if
+// it tripped.
 template <typename T>
-inline bool stall_check(const DriveParams<T>& p, DriveState<T>& s, T t_lo, T t_hi) {
+inline bool stall_check(const DriveParams<T>& p, DriveState<T>& s, T torque_max) {
   const T zero = T(0.0f);
   const T accel = s.omega_r - s.stall_last_speed;  // per speed-loop step [pu]
   s.stall_last_speed = s.omega_r;
   s.stall_accel = s.stall_accel + p.stall_filter * (accel - s.stall_accel);
   const T error = s.speed.speed_ref_limited - s.omega_r;
-  const bool at_limit = !(s.torque_ref < t_hi * T(0.98f)) || !(s.torque_ref > t_lo * T(0.98f));
+  const T near_limit = torque_max * T(0.98f);
+  const bool at_limit = !(s.torque_ref < near_limit) || !(s.torque_ref > -near_limit);
   const bool towards = (error > zero && s.stall_accel > p.stall_min_accel) ||
                        (error < zero && s.stall_accel < -p.stall_min_accel);
   s.stall_count = at_limit && num::abs(error) > p.stall_speed_error && !towards ? s.stall_count + 1 : 0;

@@ -41,6 +41,12 @@ class HostHal {
   void set_clock(double frequency, double period, double isr_time, bool wall);
   // The next ISR takes `seconds` on the simulated clock (a [[fault]] isr_overrun).
   void overrun_next_isr(double seconds) { injected_isr_time_ = seconds; }
+  // From now on the phase's current code is limited to [lo, hi] (a [[fault]] current_saturation:
+  // the sensor saturates).
+  void saturate_current_channel(int phase, uint16_t lo, uint16_t hi) {
+    clip_lo_[phase] = lo;
+    clip_hi_[phase] = hi;
+  }
   // Advances the plant one period with the compare values loaded at this period's start (written
   // by the previous ISR), then loads the values the last ISR wrote for the next period.
   void advance_plant();
@@ -63,6 +69,8 @@ class HostHal {
   uint64_t period_index_ = 0;
   int reads_this_period_ = 0;
   double injected_isr_time_ = -1.0;  // < 0: none armed
+  std::array<uint16_t, 3> clip_lo_{{0, 0, 0}};
+  std::array<uint16_t, 3> clip_hi_{{0xFFFF, 0xFFFF, 0xFFFF}};
 };
 
 }  // namespace afo::host

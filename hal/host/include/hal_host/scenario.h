@@ -24,13 +24,15 @@ struct Profile {
 // ramp); the others are applied by the runner at the first control period at or after `time`.
 struct FaultEvent {
   enum class Kind {
-    open_phase, current_offset_step, current_gain_step, adc_stuck, dc_sag, dc_surge, load_step, rs_drift, isr_overrun
+    open_phase, current_offset_step, current_gain_step, adc_stuck, dc_sag, dc_surge, load_step, rs_drift, isr_overrun,
+    dc_loss, current_saturation
   };
   Kind kind = Kind::open_phase;
   double time = 0.0;   // [s]
-  int channel = 0;     // phase 0..2 (a, b, c): open_phase, current_*_step, adc_stuck
+  int channel = 0;     // phase 0..2 (a, b, c): open_phase, current_*_step, adc_stuck, current_saturation
   double value = 0.0;  // counts (offset), relative (gain), V (dc source), N m (load), relative (rs),
-                       // s (isr_overrun: the ISR's duration on the HAL's simulated clock)
+                       // s (isr_overrun: the ISR's duration on the HAL's simulated clock),
+                       // A (current_saturation: the sensor's limit)
   int code = -1;       // adc_stuck: the stuck code; -1 = frozen at its value at `time`
 };
 
