@@ -8,12 +8,15 @@ mutation that no test catches is a protection without a test.
 
     tools/mutation/mutate.py [--build-dir build/mutation] [--only ID[,ID...]] [--list] [--jobs 2]
 
-Each mutation is an exact text replacement that must match once (a mutation that no longer matches
-the source is reported as stale, not skipped silently). The originals are saved in
-BUILD_DIR/mutation-backup with a journal before a file is touched, and restored after each
+The mutations are made in a copy of the working tree (BUILD_DIR/src: the tracked and untracked,
+not ignored files, refreshed at each start; unchanged files keep their times, so the build there is
+incremental), never in the working tree itself, which can be edited and built meanwhile. Each
+mutation is an exact text replacement that must match once (a mutation that no longer matches the
+source is reported as stale, not skipped silently). In the copy, the original is saved in
+BUILD_DIR/mutation-backup with a journal before the file is touched, and restored after each
 mutation, on Ctrl-C, on a signal and at exit; a run that was killed outright (SIGKILL, power loss)
-is repaired by the next run, which restores from the journal first. The working tree's other files
-are never touched; the regression traces are not re-recorded.
+is repaired by the next run, which restores from the journal first. The regression traces are not
+re-recorded.
 """
 
 import argparse
@@ -26,7 +29,8 @@ import subprocess
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TREE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = TREE  # the copy the mutations are made in (main() sets it)
 
 # The fault tests (ctest label "faults", the slow realistic drift run excluded).
 FAULT_TESTS = ["-L", "faults", "-LE", "slow"]
@@ -150,6 +154,31 @@ class Tree:
         self.recover(announce=False)
 
 
+def snapshot(src_dir):
+    """Copies the working tree's files (tracked and untracked, not ignored) to src_dir, writing
+    only files whose content differs, and removes files that are gone."""
+    listed = subprocess.run(["git", "ls-files", "-co", "--exclude-standard", "-z"], cwd=TREE, check=True,
+                            stdout=subprocess.PIPE).stdout.decode().split("\0")
+    wanted = {rel for rel in listed if rel and os.path.isfile(os.path.join(TREE, rel))}
+    for rel in wanted:
+        src, dst = os.path.join(TREE, rel), os.path.join(src_dir, rel)
+        with open(src, "rb") as f:
+            data = f.read()
+        if os.path.exists(dst):
+            with open(dst, "rb") as f:
+                if f.read() == data:
+                    continue
+        os.makedirs(os.path.dirname(dst), exist_ok=True)
+        with open(dst, "wb") as f:
+            f.write(data)
+        shutil.copymode(src, dst)
+    for base, _dirs, files in os.walk(src_dir):
+        for name in files:
+            rel = os.path.relpath(os.path.join(base, name), src_dir)
+            if rel not in wanted:
+                os.remove(os.path.join(src_dir, rel))
+
+
 def run(cmd, log):
     with open(log, "a") as f:
         f.write("$ " + " ".join(cmd) + "\n")
@@ -210,11 +239,16 @@ def main():
         return 0
     chosen = [m for m in MUTATIONS if not args.only or m[0] in args.only.split(",")]
     build_dir = os.path.abspath(args.build_dir)
+    global ROOT
+    ROOT = os.path.join(build_dir, "src")
+    os.makedirs(ROOT, exist_ok=True)
+    tree = Tree(build_dir)
+    tree.recover()
+    snapshot(ROOT)
+    build_dir = os.path.join(build_dir, "build")
     os.makedirs(build_dir, exist_ok=True)
     log = os.path.join(build_dir, "mutation.log")
     open(log, "w").close()
-    tree = Tree(build_dir)
-    tree.recover()
 
     def on_signal(signum, _frame):
         tree.restore()
