@@ -228,7 +228,7 @@ def build(build_dir, targets, jobs, log):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--build-dir", default=os.path.join(ROOT, "build", "mutation"))
+    ap.add_argument("--build-dir", default=os.path.join(TREE, "build", "mutation"))
     ap.add_argument("--only", default="", help="comma-separated mutation ids")
     ap.add_argument("--list", action="store_true", help="list the mutations and exit")
     ap.add_argument("--jobs", type=int, default=2)
