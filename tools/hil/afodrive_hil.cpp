@@ -33,6 +33,7 @@ const char* fault_name(int code) {
     case 14: return "current sensor fault (phase currents do not sum to zero)";
     case 15: return "ISR deadline overrun";
     case 16: return "Rs estimate pinned at its clamp";
+    case 17: return "invalid command (not a finite number)";
     default: return "unknown";
   }
 }
