@@ -226,7 +226,9 @@ class IsrAnyInput : public testing::Test {
     std::vector<std::string> states_seen;
     for (const Start& start : starts_) {
       states_seen.push_back(start.what);
-      const IsrInput& base = rec_.inputs[start.next];
+      // In Idle the run command stays off (else every input would start the calibration).
+      IsrInput base = rec_.inputs[start.next];
+      if (start.drive.state().id == afo::fw::kStateIdle) base.command.run = false;
       for (const auto& [name, in] : hostile_inputs(base, params_.adc_max)) {
         std::string failure;
         const uint64_t ops = run_from(start, in, 4, failure);

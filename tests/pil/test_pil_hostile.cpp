@@ -77,7 +77,9 @@ HostileRecording hostile_recording(const IsrRecording& normal, size_t start_inde
   static const char* const names[] = {"Idle", "Calibrating", "Magnetising", "Running", "Fault"};
   h.start = std::string(names[state]) + " at ISR " + std::to_string(start_index);
   h.first_hostile = h.rec.inputs.size();
-  const IsrInput& next = normal.inputs[start_index];
+  // In Idle the run command stays off (else every input would start the calibration).
+  IsrInput next = normal.inputs[start_index];
+  if (state == afo::fw::kStateIdle) next.command.run = false;
   std::vector<IsrInput> deferred;
   for (const auto& [name, in] : afo::test::hostile_inputs(next, afo::fw::make_drive_params<T>(cfg).adc_max)) {
     afo::fw::Drive<T> trial = drive;

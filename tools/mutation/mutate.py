@@ -179,11 +179,33 @@ def snapshot(src_dir):
                 os.remove(os.path.join(src_dir, rel))
 
 
+CHILD = None  # the build or test command running now (its own process group)
+
+
+def call(cmd, out):
+    """Runs cmd in its own process group (so that an interrupt can stop its whole tree)."""
+    global CHILD
+    CHILD = subprocess.Popen(cmd, cwd=ROOT, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        return CHILD.wait()
+    finally:
+        CHILD = None
+
+
+def stop_child():
+    if CHILD is not None and CHILD.poll() is None:
+        try:
+            os.killpg(CHILD.pid, signal.SIGTERM)
+            CHILD.wait(timeout=30)
+        except (ProcessLookupError, subprocess.TimeoutExpired):
+            os.killpg(CHILD.pid, signal.SIGKILL)
+
+
 def run(cmd, log):
     with open(log, "a") as f:
         f.write("$ " + " ".join(cmd) + "\n")
         f.flush()
-        return subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT).returncode
+        return call(cmd, f)
 
 
 def failed_tests(build_dir, selection, jobs, log):
@@ -191,7 +213,7 @@ def failed_tests(build_dir, selection, jobs, log):
     out = os.path.join(build_dir, "mutation-ctest.log")
     cmd = ["ctest", "--test-dir", build_dir, "-j", str(jobs), "--timeout", "600"] + selection
     with open(out, "w") as f:
-        rc = subprocess.run(cmd, cwd=ROOT, stdout=f, stderr=subprocess.STDOUT).returncode
+        rc = call(cmd, f)
     with open(out) as f:
         text = f.read()
     with open(log, "a") as f:
@@ -251,6 +273,7 @@ def main():
     open(log, "w").close()
 
     def on_signal(signum, _frame):
+        stop_child()
         tree.restore()
         print(f"mutate.py: interrupted (signal {signum}); sources restored", file=sys.stderr)
         sys.exit(128 + signum)
