@@ -19,7 +19,6 @@ TEST(ObserverGain, StabilisedDesignMatchesItsClosedForm) {
   for (float k : {1.0f, 1.5f}) {
     auto sc = afo::host::load_scenario(std::string(AFO_SOURCE_DIR) + "/scenarios/default.toml");
     sc.drive.estimator.pole_factor = k;
-    ASSERT_EQ(sc.drive.estimator.gain_design, afo::est::kGainStabilised) << "the product's design";
     const auto p = afo::fw::make_drive_params<float>(sc.drive);
     const auto& m = sc.drive.motor;
     const double h = 1.0 / sc.drive.board.pwm_frequency;
@@ -33,8 +32,8 @@ TEST(ObserverGain, StabilisedDesignMatchesItsClosedForm) {
     const double d = k1 + n * h1 - gamma, c = gamma - k1 + 1.0 / (sigma * t_r);
     const double slip_max = m.rr * sc.drive.control.torque_limit / (1.5 * m.pole_pairs * m.rated_flux * m.rated_flux);
     const double s_bound = sc.drive.estimator.slip_margin * slip_max;  // [rad/s electrical]
-    const auto plan = afo::est::plan_observer_gain(p.observer.model, p.rs_nominal, afo::est::kGainStabilised,
-                                                   p.observer.pole_factor, p.observer.slip_margin_step);
+    const auto plan = afo::est::plan_observer_gain(p.observer.model, p.rs_nominal, p.observer.pole_factor,
+                                                   p.observer.slip_margin_step);
     const double n_pu = p.observer.model.n;  // n' = n psi_b / I_b: the per-unit H rows carry 1/n'
     for (double w : {0.0, 10.0, -30.0, 46.0, 60.0, -80.0, 109.0, 200.0, -600.0}) {  // [rad/s electrical]
       const double beta = std::fabs(w) <= s_bound ? 1.0

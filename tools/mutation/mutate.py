@@ -103,13 +103,13 @@ MUTATIONS = [
     # Control and estimator terms (docs/equations.md 7.3, 8.1, 8.6).
     ("observer_gain_beta", "-", "observer gain: stabilisation weight beta = 1 at every speed",
      "estimator/include/estimator/observer_gain.h",
-     "    h2 = (trdw * stabilisation_weight(g, w_r) - k2) * g.inv_n;\n", "    h2 = (trdw - k2) * g.inv_n;\n",
+     "  const T h2 = (trdw * stabilisation_weight(g, w_r) - k2) * g.inv_n;\n", "  const T h2 = (trdw - k2) * g.inv_n;\n",
      FOCUSED_TESTS, FOCUSED_TARGETS),
     ("observer_gain_speed_term", "-", "observer gain: speed term K2 + n H2 20 % high", "estimator/include/estimator/observer_gain.h",
-     "    h2 = (trdw * stabilisation_weight(g, w_r) - k2) * g.inv_n;\n",
-     "    h2 = (T(1.2f) * trdw * stabilisation_weight(g, w_r) - k2) * g.inv_n;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
+     "  const T h2 = (trdw * stabilisation_weight(g, w_r) - k2) * g.inv_n;\n",
+     "  const T h2 = (T(1.2f) * trdw * stabilisation_weight(g, w_r) - k2) * g.inv_n;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
     ("observer_gain_k1", "-", "observer gain: K1 without a5 (pole factors k != 1)", "estimator/include/estimator/observer_gain.h",
-     "      g.k1 = km1 * (a1 + m.a5);\n", "      g.k1 = km1 * a1;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
+     "  g.k1 = km1 * (a1 + m.a5);\n", "  g.k1 = km1 * a1;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
     ("decoupling_d", "-", "current controller: d-axis decoupling removed", "control/include/control/current_controller.h",
      "  const T ff_d = -omega_e * p.x_sigma * i_ref.im;\n", "  const T ff_d = T(0.0f) * omega_e;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
     ("decoupling_q_emf", "-", "current controller: back-EMF feedforward removed", "control/include/control/current_controller.h",
@@ -253,6 +253,7 @@ def main():
     ap.add_argument("--build-dir", default=os.path.join(TREE, "build", "mutation"))
     ap.add_argument("--only", default="", help="comma-separated mutation ids")
     ap.add_argument("--list", action="store_true", help="list the mutations and exit")
+    ap.add_argument("--check", action="store_true", help="check that every mutation matches the tree once, and exit")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
     if args.list:
@@ -260,6 +261,16 @@ def main():
             print(f"{m[0]:30s} code {m[1]!s:5s} {m[2]}")
         return 0
     chosen = [m for m in MUTATIONS if not args.only or m[0] in args.only.split(",")]
+    if args.check:
+        stale = 0
+        for m in chosen:
+            with open(os.path.join(TREE, m[3])) as f:
+                n = f.read().count(m[4])
+            if n != 1:
+                stale += 1
+                print(f"{m[0]}: the text matches {n} times in {m[3]}")
+        print(f"{len(chosen) - stale} of {len(chosen)} mutations match once")
+        return 1 if stale else 0
     build_dir = os.path.abspath(args.build_dir)
     global ROOT
     ROOT = os.path.join(build_dir, "src")

@@ -13,7 +13,7 @@
 #include "firmware/isr.h"
 #include "hal_c2000/c2000_hal.h"
 #include "hal_c2000/driverlib_api.h"
-#include "hal_c2000/paper_motor_config.h"
+#include "hal_c2000/c2000_drive_config.h"
 
 #ifndef AFO_BUILD_LEVEL
 #define AFO_BUILD_LEVEL 1
@@ -56,7 +56,7 @@ volatile CommandInput g_command = {0.0f, 0.0f, 0.0f, 0u, 0u, 0u};
 // C++ start-up before main (make_drive_params: float, init only), from the build level's
 // configuration; nothing runs the drive before main enables the interrupt.
 afo::c2000::C2000Hal g_hal;
-afo::fw::Drive<float> g_drive(afo::fw::make_drive_params<float>(afo::c2000::paper_motor_drive_config(kBuildLevelMode)),
+afo::fw::Drive<float> g_drive(afo::fw::make_drive_params<float>(afo::c2000::c2000_drive_config(kBuildLevelMode)),
                               kDlogPrescaler);
 
 extern "C" AFO_C2000_INTERRUPT void afo_adca1_isr(void);
@@ -80,7 +80,7 @@ int main(void) {
   Interrupt_initModule();
   Interrupt_initVectorTable();
 
-  const afo::fw::DriveConfig config = afo::c2000::paper_motor_drive_config(kBuildLevelMode);
+  const afo::fw::DriveConfig config = afo::c2000::c2000_drive_config(kBuildLevelMode);
   if (!g_hal.init(config.board)) {
     for (;;) {
     }  // clock tree and pwm_period_counts disagree: PWM stays tripped

@@ -10,11 +10,10 @@
 namespace afo::plant {
 
 enum class InverterModel { averaged, switching };
-enum class Integrator { cvode, rk4 };
-// CVODE linear multistep family. adams: Adams-Moulton with the fixed-point nonlinear solver (no
-// Jacobian, the default: measured faster, see plant.cpp); bdf: BDF + dense direct solver with
-// the analytic Jacobian.
-enum class CvodeMethod { adams, bdf };
+// exact: piecewise-exact solution of the linear electrical equations between input
+// discontinuities, CVODE where the circuit is not linear (plant_sim/README.md, "Integrator");
+// cvode: SUNDIALS CVODE throughout; rk4: fixed-step RK4 (the cross-check).
+enum class Integrator { exact, cvode, rk4 };
 
 struct DcLinkConfig {
   bool stiff = true;                 // ideal source at vdc_nominal
@@ -83,18 +82,19 @@ struct SineSupplyConfig {
   double frequency = 50.0;        // [Hz]
 };
 
+// The defaults are those of every scenario (docs/file-formats.md, [integrator]). The CVODE
+// tolerances apply to the cvode method and to the intervals the exact method hands to CVODE; at
+// these values CVODE's steady current is within 0.006 % of the equivalent circuit (at rtol 1e-6,
+// atol 1e-6: 0.05 %, from the order-1 restarts of every period; tests/plant, test_plant_exact).
 struct IntegratorConfig {
-  bool energy_ledger = false;   // integrate the energy ledger (energy-balance checks) with CVODE
-  Integrator method = Integrator::cvode;
-  double rtol = 1e-6;
-  double atol_current = 1e-7;   // [A]
+  bool energy_ledger = false;   // integrate the energy ledger (energy-balance checks); by CVODE
+                                // (or RK4): with it the exact method is CVODE throughout
+  Integrator method = Integrator::exact;
+  double rtol = 1e-7;           // CVODE relative tolerance
+  double atol_current = 1e-7;   // [A] CVODE absolute tolerances
   double atol_flux = 1e-7;      // [Wb]
-  double atol_speed = 1e-6;     // [rad/s]
-  double rk4_step = 1e-6;       // [s] fixed step of the reference integrator
-  CvodeMethod cvode_method = CvodeMethod::adams;
-  int max_order = 0;            // CVodeSetMaxOrd, 0 = CVODE's default (12 Adams, 5 BDF)
-  double init_step = 0.0;       // [s] first step after every reinit (clipped to the segment);
-                                // 0 = CVODE's own estimate (default, measured best)
+  double atol_speed = 1e-6;     // [rad/s mech] (and the angle [rad mech])
+  double rk4_step = 1e-6;       // [s] largest step of the RK4 integrator
 };
 
 struct PlantConfig {
