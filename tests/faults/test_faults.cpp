@@ -308,7 +308,8 @@ TEST(Faults, LockedRotorTripsStall) {
   const FaultRun r = run_fault("scenarios/fault_locked_rotor.toml", 0.3);
   expect_safe_trip(r, afo::fw::kFaultStall, 1.0);
   EXPECT_GE(r.trip - r.injected, r.scenario.drive.protection.stall_time);
-  EXPECT_LT(r.speed_peak, 0.1) << "the rotor stayed locked";
+  // Locked: the friction's tanh characteristic lets it creep at 0.5 atanh(3/10) = 0.155 rad/s.
+  EXPECT_LT(r.speed_peak, 0.17) << "the rotor stayed locked";
 }
 
 TEST(Faults, OverloadForAMinuteRunsWithinTheCurrentLimit) {
