@@ -358,6 +358,7 @@ TYPED_TEST(FaultCodes, StallTripsAfterTheStallTime) {
   s.stall_accel = S(0.0f);
   s.stall_last_speed = s.omega_r;
   s.stall_count = this->p().stall_steps;
+  this->expect_trip(TestFixture::step(this->p(), s, this->frame(), c), afo::fw::kFaultStall);
   s.stall_count = this->p().stall_steps - 1;
   this->expect_running(TestFixture::step(this->p(), s, this->frame(), c));
   // approaching the reference: the count restarts
