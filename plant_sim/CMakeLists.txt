@@ -2,6 +2,7 @@
 # supply) and its integrators (SUNDIALS CVODE, RK4).
 add_library(afo_plant STATIC
   src/machine.cpp
+  src/magnetising_branch.cpp
   src/mechanics.cpp
   src/inverter.cpp
   src/dc_link.cpp

@@ -25,6 +25,7 @@ struct Case {
   double rtol;
   double rk4_step;
   double dead_time;
+  afo::cfg::MotorParams motor = afo::cfg::paper_motor();
 };
 
 struct Result {
@@ -34,7 +35,7 @@ struct Result {
 
 Result run(const Case& c) {
   PlantConfig cfg;
-  cfg.motor = afo::cfg::paper_motor();
+  cfg.motor = c.motor;
   cfg.inverter.model = c.model;
   cfg.inverter.dead_time = c.dead_time;
   cfg.integrator.method = c.integ;
@@ -46,7 +47,8 @@ Result run(const Case& c) {
   Plant p(cfg);
   const double T = p.period();
   const double we = 2.0 * 103.0;  // electrical [rad/s]: ~100 rad/s mech with slip
-  const double vph = std::sqrt(2.0 / 3.0) * 380.0 * we / (2.0 * kPi * 50.0) + 15.0;  // V/f + boost
+  const double vph = std::sqrt(2.0 / 3.0) * c.motor.rated_voltage_ll_rms * we / (2.0 * kPi * c.motor.rated_frequency) +
+                     15.0;  // V/f + boost
   const double m = vph / (cfg.inverter.dc.vdc_nominal / 2.0);
   double th = 0.0;
   std::array<double, 3> d{};
@@ -114,5 +116,27 @@ int main() {
   std::printf("switching inverter, 1 us dead time (reference: CVODE Adams rtol 1e-11, %.1f x):\n", ref_d.speedup);
   report({"exact", S, EX, 1e-6, 0, 1e-6}, ref_d);
   report({"CVODE Adams rtol 1e-6", S, CV, 1e-6, 0, 1e-6}, ref_d);
+
+  // The real-motor effects (motor file tables), averaged inverter, at the default settings
+  // (rtol 1e-7; the saturated and iron-loss machines are integrated by CVODE throughout).
+  const afo::cfg::MotorParams paper = afo::cfg::paper_motor();
+  afo::cfg::MotorParams thermal = paper;
+  afo::cfg::Thermal th;
+  th.thermal_resistance = 0.5;
+  th.thermal_capacitance = 400.0;
+  thermal.thermal = th;
+  afo::cfg::MotorParams saturated = paper;  // the paper motor with a curve: 20 % saturated at its rated flux
+  saturated.saturation = afo::cfg::MagnetisingCurve::inverse_power(1.2 * paper.lm, 1.0 / 0.93, 5.0);
+  afo::cfg::MotorParams iron = paper;
+  afo::cfg::IronLoss fe;
+  fe.r_fe = 20.0 * 2.0 * kPi * 50.0 * paper.lm;  // core loss 5 % of the magnetising reactive power
+  iron.iron_loss = fe;
+  const Result ref_sat = run({"ref", A, CV, 1e-10, 0, 0, saturated});
+  const Result ref_fe = run({"ref", A, CV, 1e-10, 0, 0, iron});
+  const Result ref_th = run({"ref", A, CV, 1e-11, 0, 0, thermal});
+  std::printf("real-motor effects on the paper motor, averaged inverter (reference: CVODE rtol 1e-10 / 1e-10 / 1e-11):\n");
+  report({"thermal model, exact", A, EX, 1e-7, 0, 0, thermal}, ref_th);
+  report({"saturation (CVODE rtol 1e-7)", A, EX, 1e-7, 0, 0, saturated}, ref_sat);
+  report({"iron loss (CVODE rtol 1e-7)", A, EX, 1e-7, 0, 0, iron}, ref_fe);
   return 0;
 }

@@ -33,7 +33,11 @@ CvodeIntegrator::CvodeIntegrator(PlantSystem& system, const IntegratorConfig& ic
   CVodeInit(cv_, rhs, system_.t, y_);
   // CVODE's WRMS norm runs over all n_states components; the quadratures have a huge atol and
   // contribute ~0, which would loosen the test on the core by sqrt(n_states/kCoreStates). Scale back.
-  const double scale = std::sqrt(static_cast<double>(kCoreStates) / n_states_);
+  // The machine with iron loss adds psi_m (state.h), a core state after the quadratures.
+  const bool magnetising_states = system_.machine.form() == Machine::Form::iron_loss;
+  if (magnetising_states && n_states_ != kStateSize) throw std::logic_error("plant: psi_m must be integrated");
+  const int core = kCoreStates + (magnetising_states ? 2 : 0);
+  const double scale = std::sqrt(static_cast<double>(core) / n_states_);
   atol_ = N_VNew_Serial(n_states_, ctx_);
   double* a = N_VGetArrayPointer(atol_);
   a[kIAlpha] = a[kIBeta] = ic.atol_current * scale;
@@ -41,6 +45,7 @@ CvodeIntegrator::CvodeIntegrator(PlantSystem& system, const IntegratorConfig& ic
   a[kOmegaM] = a[kThetaM] = ic.atol_speed * scale;
   a[kVdc] = 1e-5 * scale;
   for (int k = kCoreStates; k < n_states_; ++k) a[k] = 1e30;
+  if (magnetising_states) a[kPsiMAlpha] = a[kPsiMBeta] = ic.atol_flux * scale;
   CVodeSVtolerances(cv_, ic.rtol * scale, atol_);
   CVodeSetUserData(cv_, this);
   CVodeSetErrHandlerFn(cv_, report_error, nullptr);

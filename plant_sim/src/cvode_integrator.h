@@ -15,7 +15,8 @@ namespace afo::plant {
 class CvodeIntegrator {
  public:
   // Integrates the first n_states components of system.y (state.h: the core states, plus the
-  // period averages and the ledger when they are integrated).
+  // period averages and the ledger when they are integrated, plus psi_m for the machine with iron
+  // loss: then n_states = kStateSize).
   CvodeIntegrator(PlantSystem& system, const IntegratorConfig& config, int n_states, PlantStats& stats);
   ~CvodeIntegrator();
   CvodeIntegrator(const CvodeIntegrator&) = delete;

@@ -65,7 +65,7 @@ bool ExactIntegrator::step(double tb, const double v0[2], double r_series) {
   cplx z0[kZ];
   machine.electrical_state(y, z0);
   if (s.sine) {
-    sys.b[0] = machine.voltage_gain() * s.sine_supply.voltage_vector(t);
+    sys.b[0] = machine.voltage_gain() * s.sine_supply.voltage_vector(t, s.segment_mid);
     sys.s = cplx(0.0, s.sine_supply.omega());
   } else {
     sys.b[0] = machine.voltage_gain() * cplx(v0[0], v0[1]);

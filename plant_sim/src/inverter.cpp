@@ -153,7 +153,8 @@ double Inverter::leg_potential(int k, double vdc, int c) const {
   return (c > 0 ? lo + vd : hi - vd) - c * vd;
 }
 
-void Inverter::solve(const double* x, const int* c, double l_sigma, StatorCircuit& o) const {
+void Inverter::solve(const double* x, const int* c, const StatorInductance& l, StatorCircuit& o) const {
+  const double l_sigma = l.l;
   const double vdc = x[kVdc];
   const double rd = config_.device_resistance;
   double ik[3];
@@ -180,17 +181,43 @@ void Inverter::solve(const double* x, const int* c, double l_sigma, StatorCircui
   if (o.nblocked >= 2) {  // all currents zero: terminals float at the back-EMF
     o.nblocked = 3;
     o.di[0] = o.di[1] = 0.0;
-    o.v[0] = -l_sigma * o.f[0];
-    o.v[1] = -l_sigma * o.f[1];
+    if (l.matrix) {
+      double lf[2];
+      l.times(o.f, lf);
+      o.v[0] = -lf[0];
+      o.v[1] = -lf[1];
+    } else {
+      o.v[0] = -l_sigma * o.f[0];
+      o.v[1] = -l_sigma * o.f[1];
+    }
     for (int k = 0; k < 3; ++k) o.vph[k] = phase_component(k, o.v[0], o.v[1]);
     return;
   }
   if (o.nblocked == 1) {  // the floating terminal takes the potential that keeps i_k at zero
     const int k = o.blocked;
-    const double uf = phase_component(k, o.f[0], o.f[1]);
-    o.e[k] = 0.5 * (o.e[(k + 1) % 3] + o.e[(k + 2) % 3]) - 1.5 * l_sigma * uf;
+    if (l.matrix) {
+      // u_k . (f + L^-1 v) = 0 with v = v_rest + (2/3) e_k U[k]: linear in e_k.
+      o.e[k] = 0.0;
+      double v_rest[2], g_rest[2], g_k[2];
+      stator_voltage(o.e, v_rest);
+      l.gain(v_rest, g_rest);
+      const double uk[2] = {2.0 / 3.0 * kU[k][0], 2.0 / 3.0 * kU[k][1]};
+      l.gain(uk, g_k);
+      o.e[k] = -(phase_component(k, o.f[0], o.f[1]) + phase_component(k, g_rest[0], g_rest[1])) /
+               phase_component(k, g_k[0], g_k[1]);
+    } else {
+      const double uf = phase_component(k, o.f[0], o.f[1]);
+      o.e[k] = 0.5 * (o.e[(k + 1) % 3] + o.e[(k + 2) % 3]) - 1.5 * l_sigma * uf;
+    }
   }
   stator_voltage(o.e, o.v);
+  if (l.matrix) {
+    double g[2];
+    l.gain(o.v, g);
+    o.di[0] = o.f[0] + g[0];
+    o.di[1] = o.f[1] + g[1];
+    return;
+  }
   o.di[0] = o.f[0] + o.v[0] / l_sigma;
   o.di[1] = o.f[1] + o.v[1] / l_sigma;
 }
@@ -266,7 +293,8 @@ void Inverter::leg_roots(const double* x, const StatorCircuit& o, double* g) con
 // with the sign of its current, or floats; a floating terminal's required potential must lie
 // within its band; a conducting leg with zero current must have its current moving in its
 // direction.
-void Inverter::resolve(double* y, const double f[2], double l_sigma) {
+void Inverter::resolve(double* y, const double f[2], const StatorInductance& l) {
+  const double l_sigma = l.l;
   const double eps_i = 1e-9;
   double ik[3];
   for (int k = 0; k < 3; ++k) ik[k] = phase_component(k, y[kIAlpha], y[kIBeta]);
@@ -304,7 +332,7 @@ void Inverter::resolve(double* y, const double f[2], double l_sigma) {
     o.dev_loss = 0.0;
     o.nblocked = 0;
     o.blocked = -1;
-    solve(y, c, l_sigma, o);
+    solve(y, c, l, o);
     double viol = 0.0;
     for (int k = 0; k < 3; ++k) {
       if (sw_[k] == LegSwitch::averaged || open_[k]) continue;

@@ -5,6 +5,7 @@
 // disconnected phases of the open-phase fault. plant_sim/README.md describes the model.
 #include <cstdint>
 
+#include "machine.h"
 #include "plant_sim/plant_config.h"
 
 namespace afo::plant {
@@ -14,7 +15,7 @@ enum class LegSwitch : int { averaged, upper, lower, off };
 
 // The stator circuit for one conduction pattern: machine side and terminal potentials.
 struct StatorCircuit {
-  double f[2];      // the machine's free current derivative a1 i + n (1/T_r - j w_r) lam [A/s]
+  double f[2];      // the machine's free current derivative (machine.h): p i = f + L^-1 v [A/s]
   double e[3];      // leg (terminal) potentials against DC- [V]
   double v[2];      // stator voltage alpha-beta [V]
   double di[2];     // p i [A/s]
@@ -69,15 +70,15 @@ class Inverter {
   void set_equivalent_switches(const EquivalentRun& run);
 
   // --- conduction ---
-  // Terminal potentials, stator voltage and p i for conduction pattern c (+1 / -1 conducting with
-  // that current sign, 0 blocked), given o.f from the machine.
-  void solve(const double* x, const int* c, double l_sigma, StatorCircuit& o) const;
+  // Terminal potentials, stator voltage and p i = f + L^-1 v for conduction pattern c (+1 / -1
+  // conducting with that current sign, 0 blocked), given o.f and L from the machine.
+  void solve(const double* x, const int* c, const StatorInductance& l, StatorCircuit& o) const;
   // Root functions 0..14 with the present pattern, o = solve(x, cond()).
   void leg_roots(const double* x, const StatorCircuit& o, double* g) const;
   bool any_leg_root_needed() const;
   // Chooses the pattern consistent with the state and projects the state onto its constraint;
-  // f is the machine's free current derivative at y.
-  void resolve(double* y, const double f[2], double l_sigma);
+  // f and l are the machine's free current derivative and stator inductance at y.
+  void resolve(double* y, const double f[2], const StatorInductance& l);
   // Disconnected phases carry no current: project the state onto i_k = 0 (two open: all zero).
   void project_open_phases(double* y) const;
   bool any_switching_leg() const;

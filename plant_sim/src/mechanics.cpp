@@ -4,8 +4,14 @@
 
 namespace afo::plant {
 
-Mechanics::Mechanics(const MechanicsConfig& config, double inertia, double viscous_friction)
-    : config_(config), inertia_(inertia), viscous_friction_(viscous_friction) {
+Mechanics::Mechanics(const MechanicsConfig& config, const afo::cfg::MotorParams& motor)
+    : config_(config), inertia_(motor.inertia), viscous_friction_(motor.viscous_friction) {
+  if (motor.friction && (motor.friction->coulomb > 0.0 || motor.friction->windage > 0.0)) {
+    coulomb_and_windage_ = true;
+    coulomb_ = motor.friction->coulomb;
+    windage_ = motor.friction->windage;
+    if (windage_ > 0.0) windage_speed_ = motor.friction->windage_speed;
+  }
   imposed_ = config.imposed_speed;
   held_ = imposed_ || config.brake_release > 0.0;
 }

@@ -18,6 +18,7 @@
 #include "rk4_integrator.h"
 #include "sensors.h"
 #include "state.h"
+#include "winding_temperature.h"
 
 namespace afo::plant {
 
@@ -37,6 +38,7 @@ struct Plant::Impl {
   std::unique_ptr<CvodeIntegrator> cvode;  // also the exact method's integrator of non-linear intervals
   std::unique_ptr<ExactIntegrator> exact;
   std::unique_ptr<Rk4Integrator> rk4;
+  WindingTemperature temperature;
   PlantTruth truth;
 
   static const PlantConfig& checked(const PlantConfig& c) {
@@ -47,8 +49,9 @@ struct Plant::Impl {
   }
 
   explicit Impl(const PlantConfig& c)
-      : cfg(checked(c)), T(1.0 / c.inverter.pwm_frequency), sys(c), sensors(c.sensors) {
+      : cfg(checked(c)), T(1.0 / c.inverter.pwm_frequency), sys(c), sensors(c.sensors), temperature(c.motor, c.temperature) {
     breakpoints = sys.mechanics.breakpoints();
+    if (cfg.sine_supply.start > 0.0) breakpoints.push_back(cfg.sine_supply.start);
     if (sys.machine.rs_drifts()) {
       breakpoints.push_back(cfg.rs_drift_t0);
       breakpoints.push_back(cfg.rs_drift_t1);
@@ -58,12 +61,16 @@ struct Plant::Impl {
     const Integrator method = cfg.integrator.method == Integrator::exact && cfg.integrator.energy_ledger
                                   ? Integrator::cvode
                                   : cfg.integrator.method;
+    // The machine with iron loss has psi_m after the quadratures (state.h): CVODE integrates all.
+    const bool magnetising_states = sys.machine.form() == Machine::Form::iron_loss;
     averages_outside = method == Integrator::cvode && cfg.inverter.model == InverterModel::averaged &&
-                       cfg.inverter.dc.stiff && !cfg.integrator.energy_ledger;
+                       cfg.inverter.dc.stiff && !cfg.integrator.energy_ledger && !magnetising_states;
     // CVODE integrates the first n states: the core and the period averages, plus the energy
     // ledger only when it is asked for. Every vector operation of the solver is a loop over them,
     // and the WRMS norm was the largest single cost of a period.
-    const int n = cfg.integrator.energy_ledger ? kStateSize : (averages_outside ? kCoreStates : kStatesWithoutLedger);
+    const int n = cfg.integrator.energy_ledger || magnetising_states
+                      ? kStateSize
+                      : (averages_outside ? kCoreStates : kStatesWithoutLedger);
     sys.y[kOmegaM] = cfg.mechanics.initial_speed;
     sys.y[kVdc] = cfg.inverter.dc.vdc_nominal;
     if (method == Integrator::rk4) {
@@ -72,7 +79,21 @@ struct Plant::Impl {
       cvode = std::make_unique<CvodeIntegrator>(sys, cfg.integrator, n, stats);
       if (method == Integrator::exact) exact = std::make_unique<ExactIntegrator>(sys, *cvode, stats);
     }
+    begin_period();
     update_truth(0.0, 0.0, 0.0, 0.0, 1.0);
+  }
+
+  // The winding temperature of the period (held over it) sets Rs and Rr; the mechanics' holding
+  // brake and imposed speed are decided per period too.
+  void begin_period() {
+    if (!temperature.active()) return;
+    temperature.at(sys.t);
+    sys.machine.set_winding_temperature(temperature.stator(), temperature.rotor());
+  }
+  // The thermal model over the period just integrated, driven by its copper loss.
+  void end_period(double dt) {
+    if (!temperature.active()) return;
+    temperature.advance(dt, sys.machine.copper_loss(sys.y, sys.machine.rs_at(sys.t, sys.segment_mid)));
   }
 
   bool breakpoint_inside(double tb) const {
@@ -127,6 +148,7 @@ struct Plant::Impl {
     double& t = sys.t;
     double* y = sys.y;
     sys.mechanics.begin_period(t);
+    begin_period();
     const double t0 = t, t_end = t0 + T;
     const double q_va0 = y[kQVAlpha], q_vb0 = y[kQVBeta], q_ia0 = y[kQIAlpha], q_ib0 = y[kQIBeta];
     sys.sine = false;
@@ -165,6 +187,7 @@ struct Plant::Impl {
     }
     i_start[0] = y[kIAlpha];
     i_start[1] = y[kIBeta];
+    end_period(T);
     update_truth(y[kQVAlpha] - q_va0, y[kQVBeta] - q_vb0, y[kQIAlpha] - q_ia0, y[kQIBeta] - q_ib0, T);
   }
 
@@ -175,9 +198,11 @@ struct Plant::Impl {
     const double q_va0 = y[kQVAlpha], q_vb0 = y[kQVBeta], q_ia0 = y[kQIAlpha], q_ib0 = y[kQIBeta];
     const double i0[2] = {y[kIAlpha], y[kIBeta]};
     sys.sine = true;
+    sys.mechanics.begin_period(t0);
+    begin_period();
     integrate_to(t0 + dt);
     if (averages_outside) {  // not integrated by CVODE: the supply's exact mean, the current's trapezoid
-      const std::complex<double> v_int = sys.sine_supply.voltage_integral(t0, dt);
+      const std::complex<double> v_int = sys.sine_supply.voltage_integral_between(t0, t0 + dt);
       y[kQVAlpha] = q_va0 + v_int.real();
       y[kQVBeta] = q_vb0 + v_int.imag();
       y[kQIAlpha] = q_ia0 + 0.5 * (i0[0] + y[kIAlpha]) * dt;
@@ -185,6 +210,7 @@ struct Plant::Impl {
     }
     i_start[0] = y[kIAlpha];
     i_start[1] = y[kIBeta];
+    end_period(dt);
     update_truth(y[kQVAlpha] - q_va0, y[kQVBeta] - q_vb0, y[kQIAlpha] - q_ia0, y[kQIBeta] - q_ib0, dt);
   }
 
@@ -209,6 +235,11 @@ struct Plant::Impl {
       o.i_beta_avg = iib / dt;
     }
     o.rs = sys.machine.rs_at(sys.t, sys.segment_mid);
+    o.rr = sys.machine.rr();
+    o.temperature_stator = temperature.stator();
+    o.temperature_rotor = temperature.rotor();
+    o.iron_loss = sys.machine.iron_loss(y);
+    o.friction_torque = sys.mechanics.friction_torque(y[kOmegaM]);
     for (int k = 0; k < 3; ++k) o.i_phase[k] = phase_component(k, y[kIAlpha], y[kIBeta]);
     o.i_phase[2] = -o.i_phase[0] - o.i_phase[1];
   }
@@ -227,6 +258,7 @@ struct Plant::Impl {
     e.device_loss = y[kQDevice];
     e.source_in = y[kQSource];
     e.brake_loss = y[kQBrake];
+    e.iron_loss = y[kQIron];
     e.capacitor_stored = sys.dc_link.capacitor_energy(y[kVdc]);
     return e;
   }
@@ -258,9 +290,18 @@ void Plant::set_state(double i_alpha, double i_beta, double lam_alpha, double la
   s.sys.y[kLamAlpha] = lam_alpha;
   s.sys.y[kLamBeta] = lam_beta;
   s.sys.y[kOmegaM] = omega_m;
+  s.sys.machine.set_consistent_magnetising_flux(s.sys.y);
   s.sys.inverter.reset_conduction();
   s.need_resolve = true;
   s.update_truth(0.0, 0.0, 0.0, 0.0, 0.0);
+}
+
+void Plant::set_magnetising_flux(double psi_alpha, double psi_beta) {
+  if (impl_->sys.machine.form() != Machine::Form::iron_loss)
+    throw std::invalid_argument("plant: psi_m is a state only of a machine with iron loss");
+  impl_->sys.y[kPsiMAlpha] = psi_alpha;
+  impl_->sys.y[kPsiMBeta] = psi_beta;
+  impl_->update_truth(0.0, 0.0, 0.0, 0.0, 0.0);
 }
 
 void Plant::set_phase_open(int phase, bool open) {

@@ -8,7 +8,7 @@ namespace afo::plant {
 
 PlantSystem::PlantSystem(const PlantConfig& c)
     : machine(c.motor, RsDrift{c.rs_drift_rel, c.rs_drift_t0, c.rs_drift_t1}),
-      mechanics(c.mechanics, c.motor.inertia, c.motor.viscous_friction),
+      mechanics(c.mechanics, c.motor),
       inverter(c.inverter, 1.0 / c.inverter.pwm_frequency),
       dc_link(c.inverter.dc),
       sine_supply(c.sine_supply) {}
@@ -20,12 +20,19 @@ void PlantSystem::electrical(double tt, const double* x, const int* c, StatorCir
   o.nblocked = 0;
   o.blocked = -1;
   if (sine) {
-    sine_supply.voltage(tt, o.v);
-    o.di[0] = o.f[0] + o.v[0] / machine.l_sigma();
-    o.di[1] = o.f[1] + o.v[1] / machine.l_sigma();
+    sine_supply.voltage(tt, segment_mid, o.v);
+    if (machine.ideal()) {
+      o.di[0] = o.f[0] + o.v[0] / machine.l_sigma();
+      o.di[1] = o.f[1] + o.v[1] / machine.l_sigma();
+      return;
+    }
+    double g[2];
+    machine.stator_inductance(x).gain(o.v, g);
+    o.di[0] = o.f[0] + g[0];
+    o.di[1] = o.f[1] + g[1];
     return;
   }
-  inverter.solve(x, c, machine.l_sigma(), o);
+  inverter.solve(x, c, machine.stator_inductance(x), o);
 }
 
 void PlantSystem::rhs(double tt, const double* x, double* dx) const {
@@ -34,6 +41,7 @@ void PlantSystem::rhs(double tt, const double* x, double* dx) const {
   dx[kIAlpha] = o.di[0];
   dx[kIBeta] = o.di[1];
   machine.flux_derivative(x, dx + kLamAlpha);
+  machine.magnetising_derivative(x, dx + kPsiMAlpha);
   const double te = machine.torque(x);
   const double tl = mechanics.load_torque(tt, x[kOmegaM], segment_mid);
   dx[kOmegaM] = mechanics.speed_derivative(te, tl, x[kOmegaM]);
@@ -56,6 +64,7 @@ void PlantSystem::rhs(double tt, const double* x, double* dx) const {
   dx[kQDevice] = o.dev_loss;
   dx[kQSource] = x[kVdc] * link.i_source;
   dx[kQBrake] = x[kVdc] * link.i_brake;
+  dx[kQIron] = machine.iron_loss(x);
   dx[kQVAlpha] = o.v[0];
   dx[kQVBeta] = o.v[1];
   dx[kQIAlpha] = x[kIAlpha];
@@ -100,7 +109,7 @@ void PlantSystem::resolve_conduction(double tt) {
   if (!inverter.any_switching_leg()) return;
   double f[2];
   machine.free_current_derivative(y, machine.rs_at(tt, segment_mid), f);
-  inverter.resolve(y, f, machine.l_sigma());
+  inverter.resolve(y, f, machine.stator_inductance(y));
 }
 
 }  // namespace afo::plant

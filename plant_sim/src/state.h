@@ -14,6 +14,10 @@ enum StateIndex : int {
   kVdc,                     // DC-link voltage [V]
   kQVAlpha, kQVBeta, kQIAlpha, kQIBeta,  // int v dt [V s], int i dt [A s]
   kQIn, kQCopper, kQMech, kQFriction, kQLoad, kQDcLink, kQDevice, kQSource, kQBrake,  // [J]
+  kQIron,                   // core loss [J] (machine with iron loss)
+  // The magnetising flux psi_m [Wb]: a state only of the machine with iron loss (machine.h), last
+  // so that the ideal machine's integrated states and their order are those of before.
+  kPsiMAlpha, kPsiMBeta,
   kStateSize
 };
 constexpr int kCoreStates = kVdc + 1;

@@ -12,3 +12,9 @@ gtest_discover_tests(test_exact_accuracy DISCOVERY_TIMEOUT 60)
 add_executable(test_plant_exact test_plant_exact.cpp)
 target_link_libraries(test_plant_exact PRIVATE afo_plant GTest::gtest_main afo_warnings)
 gtest_discover_tests(test_plant_exact DISCOVERY_TIMEOUT 60)
+
+# Saturation, iron loss, friction and windage, temperature, DOL of a zoo motor (closed forms).
+add_executable(test_plant_physics test_plant_physics.cpp)
+target_link_libraries(test_plant_physics PRIVATE afo_plant GTest::gtest_main afo_warnings)
+target_compile_definitions(test_plant_physics PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_plant_physics DISCOVERY_TIMEOUT 60)

@@ -36,6 +36,12 @@ template <typename T>
 void BasicHilSimulation<T>::step() {
   // Faults due by now act on this ISR's ADC sample and on the coming period.
   const double now = plant_->time();
+  // A [supply] scenario: the sine source drives the machine, the firmware is not in the loop (its
+  // trace columns stay 0) and no fault logic runs (the reader rejects [[fault]] tables).
+  if (scenario_.plant.sine_supply.direct_on_line) {
+    last_command_ = command_at(now);
+    return;
+  }
   while (next_fault_ < scenario_.faults.size() && scenario_.faults[next_fault_].time <= now + 0.5 * plant_->period()) {
     const FaultEvent& f = scenario_.faults[next_fault_++];
     using K = FaultEvent::Kind;
@@ -157,7 +163,8 @@ RunSummary BasicHilSimulation<T>::run(TraceWriter* trace, const std::function<vo
       if (trace) trace->row(row);
       if (on_row) on_row(row);
     }
-    hal_->advance_plant();
+    if (scenario_.plant.sine_supply.direct_on_line) plant_->advance_sine(period);
+    else hal_->advance_plant();
   }
   s.injection_time = first_injection_;
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,6 +6,69 @@ namespace afo::host::scenario_detail {
 
 using afo::cfg::TableView;
 
+namespace {
+
+// [supply]: the ideal three-phase sine source drives the machine (no inverter, no firmware).
+void read_supply(const TableView& root, Scenario& s) {
+  auto t = root.optional_table("supply");
+  if (!t) return;
+  const afo::cfg::MotorParams& m = s.plant.motor;
+  auto& sup = s.plant.sine_supply;
+  sup.direct_on_line = true;
+  sup.voltage_ll_rms = t->has("voltage_ll_rms") ? t->non_negative("voltage_ll_rms", "V") : m.rated_voltage_ll_rms;
+  sup.frequency = t->has("frequency") ? t->non_negative("frequency", "Hz") : m.rated_frequency;
+  sup.start = t->has("start") ? t->non_negative("start", "s") : 0.0;
+  if (root.has("fault"))
+    t->fail("", "with a [supply] the firmware is not in the loop: [[fault]] tables do not apply");
+}
+
+// [winding_temperature]: a scripted profile or the initial temperature of the motor file's
+// thermal model; both need the motor file's [thermal] table (its coefficients).
+void read_winding_temperature(const TableView& root, Scenario& s) {
+  auto t = root.optional_table("winding_temperature");
+  if (!t) return;
+  const afo::cfg::MotorParams& m = s.plant.motor;
+  if (!m.thermal) t->fail("", "needs the motor file's [thermal] table (" + m.source_file + ")");
+  auto& w = s.plant.temperature;
+  if (t->has("initial")) {
+    w.initial_given = true;
+    w.initial_temperature = t->in_range("initial", -50.0, 250.0, "deg C");
+  }
+  if (!t->has("time")) {
+    if (t->has("stator")) t->fail("stator", "a profile needs time too");
+    if (t->has("rotor")) t->fail("rotor", "a profile needs time and stator");
+    if (!w.initial_given) t->fail("", "give initial [deg C], or a profile: time [s] and stator [deg C]");
+    return;
+  }
+  if (w.initial_given) t->fail("initial", "give initial or a profile (time, stator), not both");
+  if (m.thermal->thermal_resistance)
+    t->fail("time", "the motor file has a thermal model: a profile would replace it; give initial instead");
+  w.profile_time = t->number_array("time");
+  if (w.profile_time.empty()) t->fail("time", "needs at least one point");
+  for (size_t k = 1; k < w.profile_time.size(); ++k)
+    if (!(w.profile_time[k] > w.profile_time[k - 1]))
+      t->fail("time", "point " + std::to_string(k + 1) + ": times must increase");
+  if (!t->has("stator")) t->fail("", "a profile needs stator [deg C]");
+  w.profile_stator = t->number_array("stator");
+  if (w.profile_stator.size() != w.profile_time.size())
+    t->fail("stator", "has " + std::to_string(w.profile_stator.size()) + " points, time has " +
+                          std::to_string(w.profile_time.size()));
+  for (size_t k = 0; k < w.profile_stator.size(); ++k)
+    if (!(w.profile_stator[k] >= -50.0 && w.profile_stator[k] <= 250.0))
+      t->fail("stator", "point " + std::to_string(k + 1) + ": must be in [-50, 250] deg C");
+  if (t->has("rotor")) {
+    w.profile_rotor = t->number_array("rotor");
+    if (w.profile_rotor.size() != w.profile_time.size())
+      t->fail("rotor", "has " + std::to_string(w.profile_rotor.size()) + " points, time has " +
+                           std::to_string(w.profile_time.size()));
+    for (size_t k = 0; k < w.profile_rotor.size(); ++k)
+      if (!(w.profile_rotor[k] >= -50.0 && w.profile_rotor[k] <= 250.0))
+        t->fail("rotor", "point " + std::to_string(k + 1) + ": must be in [-50, 250] deg C");
+  }
+}
+
+}  // namespace
+
 void read_plant(const TableView& root, Scenario& s) {
   // Inverter and DC link.
   auto& inv = s.plant.inverter;
@@ -68,6 +131,8 @@ void read_plant(const TableView& root, Scenario& s) {
     s.plant.mechanics.imposed_speed = t->boolean_or("imposed_speed", false);
     s.plant.mechanics.initial_speed = t->number_or("initial_speed", 0.0);
     if (t->has("brake_release")) s.plant.mechanics.brake_release = t->non_negative("brake_release", "s");
+    if (t->has("friction_speed_band"))
+      s.plant.mechanics.friction_speed_band = t->positive("friction_speed_band", "rad/s");
   }
   for (const TableView& l : root.array_of_tables("load")) s.plant.mechanics.load.push_back(read_load(l));
 
@@ -84,6 +149,9 @@ void read_plant(const TableView& root, Scenario& s) {
     if (t->has("rtol")) s.plant.integrator.rtol = t->in_range("rtol", 1e-12, 1e-2, "-");
     if (t->has("rk4_step")) s.plant.integrator.rk4_step = t->in_range("rk4_step", 1e-8, 1e-4, "s");
   }
+
+  read_supply(root, s);
+  read_winding_temperature(root, s);
 
   if (auto t = root.optional_table("motor_drift")) {
     s.plant.rs_drift_rel = t->number("rs_rel");

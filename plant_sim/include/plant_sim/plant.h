@@ -29,6 +29,11 @@ struct PlantTruth {
   double vdc = 0.0;                   // [V]
   double v_alpha = 0.0, v_beta = 0.0; // stator voltage averaged over the last period [V]
   double rs = 0.0;                    // [ohm] current value of the machine's Rs
+  double rr = 0.0;                    // [ohm] current value of the machine's Rr (temperature)
+  double temperature_stator = 0.0;    // [deg C] winding temperatures (the reference ones without
+  double temperature_rotor = 0.0;     //   a [thermal] model or profile; 0 without [thermal])
+  double iron_loss = 0.0;             // [W] core loss now (0 without [iron_loss])
+  double friction_torque = 0.0;       // [N m] the motor's own friction and windage now
   std::array<double, 3> i_phase{};    // [A]
   double i_alpha_avg = 0.0, i_beta_avg = 0.0; // stator current averaged over the last period [A]
 };
@@ -41,7 +46,8 @@ struct EnergyLedger {
   double magnetic_stored = 0.0;// current stored magnetic energy [J]
   double kinetic_stored = 0.0; // 1/2 J omega^2 [J]
   // Additions: the rest of the mechanical and DC-link books.
-  double friction_loss = 0.0;  // int B omega_m^2 dt [J]
+  double friction_loss = 0.0;  // int T_f omega_m dt [J]: viscous, Coulomb and windage (mechanics.h)
+  double iron_loss = 0.0;      // int 3/2 |e|^2 / R_fe dt [J] (machine with iron loss)
   double load_work = 0.0;      // int T_load omega_m dt [J] (work done on the load)
   double dc_link_out = 0.0;    // int vdc i_inverter dt [J] (energy drawn from the link by the inverter)
   double device_loss = 0.0;    // int sum (V_drop |i| + R i^2) dt [J] (switch and diode conduction)
@@ -84,8 +90,11 @@ class Plant {
   double period() const;
   double time() const;
 
-  // Test hooks: set the electrical and mechanical state directly.
+  // Test hooks: set the electrical and mechanical state directly (a machine with iron loss takes
+  // the magnetising flux the branch would carry without R_fe).
   void set_state(double i_alpha, double i_beta, double lam_alpha, double lam_beta, double omega_m);
+  // The machine with iron loss: its magnetising flux psi_m [Wb] (after set_state).
+  void set_magnetising_flux(double psi_alpha, double psi_beta);
   // Imposed speed (validation, estimator tests): speed held at omega_m [rad/s mech].
   void set_imposed_speed(double omega_m);
 

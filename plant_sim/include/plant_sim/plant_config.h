@@ -67,18 +67,37 @@ struct LoadTerm {
 };
 
 struct MechanicsConfig {
-  bool imposed_speed = false;     // speed follows speed_profile instead of the torque balance
+  bool imposed_speed = false;     // speed held at initial_speed instead of the torque balance
   double initial_speed = 0.0;     // [rad/s mech]
+  // The motor's own Coulomb friction (motor file [friction]) is smoothed like a passive load,
+  // coulomb tanh(omega_m / friction_speed_band).
+  double friction_speed_band = 0.05;  // [rad/s mech]
   double brake_release = 0.0;     // [s] holding brake: rotor held at initial_speed until then
                                   // (an active load cannot spin a motor that is still magnetising)
   std::vector<LoadTerm> load;
 };
 
 // Ideal three-phase sinusoidal supply for validation (direct-on-line start): it drives the machine
-// instead of the inverter in Plant::advance_sine.
+// instead of the inverter in Plant::advance_sine. Before `start` the terminals are shorted (zero
+// voltage); from it v = V_p e^{j 2 pi f (t - start)}.
 struct SineSupplyConfig {
+  bool direct_on_line = false;    // a scenario's [supply]: the host runner drives the plant by it
   double voltage_ll_rms = 380.0;  // [V]
   double frequency = 50.0;        // [Hz]
+  double start = 0.0;             // [s]
+};
+
+// Winding temperature of the real machine, when its motor file has a [thermal] table (whose
+// coefficients turn temperature into Rs and Rr). One of: a scripted profile (piecewise linear in
+// time, held beyond its ends), the motor file's first-order thermal model starting at
+// initial_temperature, or a constant initial_temperature. Without either the windings stay at
+// their reference temperatures (Rs, Rr as in the equivalent circuit).
+struct WindingTemperatureConfig {
+  std::vector<double> profile_time;    // [s], increasing
+  std::vector<double> profile_stator;  // [deg C] stator winding at profile_time
+  std::vector<double> profile_rotor;   // [deg C] rotor cage; empty: the stator's
+  bool initial_given = false;
+  double initial_temperature = 0.0;    // [deg C] both windings at t = 0 (default: the ambient with a thermal model)
 };
 
 // The defaults are those of every scenario (docs/file-formats.md, [integrator]). The CVODE
@@ -103,6 +122,7 @@ struct PlantConfig {
   MechanicsConfig mechanics;
   SineSupplyConfig sine_supply;
   IntegratorConfig integrator;
+  WindingTemperatureConfig temperature;
   // Stator resistance drift of the real machine: rs(t) = rs * (1 + rs_drift_rel * ramp(t)),
   // ramp rising linearly from 0 at rs_drift_t0 to 1 at rs_drift_t1.
   double rs_drift_rel = 0.0;
