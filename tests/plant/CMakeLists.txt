@@ -18,3 +18,9 @@ add_executable(test_plant_physics test_plant_physics.cpp)
 target_link_libraries(test_plant_physics PRIVATE afo_plant GTest::gtest_main afo_warnings)
 target_compile_definitions(test_plant_physics PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_plant_physics DISCOVERY_TIMEOUT 60)
+
+# The plant's scenario tables ([supply], [winding_temperature]) through the reader and the runner.
+add_executable(test_scenario_supply test_scenario_supply.cpp)
+target_link_libraries(test_scenario_supply PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
+target_compile_definitions(test_scenario_supply PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_scenario_supply DISCOVERY_TIMEOUT 60)

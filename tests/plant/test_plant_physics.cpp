@@ -307,6 +307,26 @@ TEST(Thermal, ScriptedProfileSetsTheResistances) {
   EXPECT_LT(rel(m.torque, c.torque), 2e-4);
 }
 
+// --- friction and windage -------------------------------------------------------------------
+
+// At no load the steady air-gap torque is the motor's own friction: Coulomb (tanh(w/band) = 1 at
+// speed) + viscous + fan law, T_c + B w + T_w (w / w_n)^2.
+TEST(Friction, NoLoadTorqueIsCoulombViscousAndWindage) {
+  afo::cfg::MotorParams motor = afo::cfg::load_motor_file(motor_path("fitzgerald_7p5kw.toml"));
+  ASSERT_TRUE(motor.friction);
+  motor.friction->coulomb = 1.5;
+  motor.viscous_friction = 0.01;
+  const double f = 60.0, w = 2.0 * kPi * f, v = std::sqrt(2.0 / 3.0) * 220.0;
+  Plant p(sine_config(motor, 220.0, f));
+  for (int k = 0; k < 15000; ++k) p.advance_sine(1e-4);  // 1.5 s
+  const Measured m = measure_sine(p, w, v, 12, 1e-4);
+  const double x = m.omega_m / motor.friction->windage_speed;
+  const double expected = 1.5 + 0.01 * m.omega_m + motor.friction->windage * x * x;
+  std::printf("no load at %.4f rad/s: torque %.6f N m; Coulomb 1.5 + viscous %.6f + windage %.6f = %.6f N m\n",
+              m.omega_m, m.torque, 0.01 * m.omega_m, motor.friction->windage * x * x, expected);
+  EXPECT_LT(rel(m.torque, expected), 1e-4);
+}
+
 // --- a zoo motor on the line -----------------------------------------------------------------
 
 // Fitzgerald, Kingsley, Umans, Example 6.2: 7.5 kW, 220 V, 60 Hz, 6 poles; at 2 % slip the book
