@@ -96,6 +96,19 @@ double Machine::rs_at(double t, double segment_mid) const {
 // --- the saturated and iron-loss forms ----------------------------------------------------------
 
 void Machine::branch(const double* x, Branch& b) const {
+  const double key[6] = {x[kIAlpha], x[kIBeta], x[kLamAlpha], x[kLamBeta],
+                         form_ == Form::iron_loss ? x[kPsiMAlpha] : 0.0, form_ == Form::iron_loss ? x[kPsiMBeta] : 0.0};
+  if (cached_ && std::equal(key, key + 6, cached_x_)) {
+    b = cached_branch_;
+    return;
+  }
+  solve_branch(x, b);
+  std::copy(key, key + 6, cached_x_);
+  cached_branch_ = b;
+  cached_ = true;
+}
+
+void Machine::solve_branch(const double* x, Branch& b) const {
   if (form_ == Form::iron_loss) {  // psi_m is a state; i_m from the curve
     b.psi[0] = x[kPsiMAlpha];
     b.psi[1] = x[kPsiMBeta];

@@ -110,6 +110,12 @@ class Machine {
     double l_static = 0.0, l_incremental = 0.0;  // [H] at |i_m| (saturated form)
   };
   void branch(const double* x, Branch& b) const;
+  void solve_branch(const double* x, Branch& b) const;
+  // The last state's branch: one right-hand side asks for it several times (a root solve for
+  // the saturated form).
+  mutable double cached_x_[6] = {};
+  mutable bool cached_ = false;
+  mutable Branch cached_branch_{};
   void rotor_flux_derivative(const double* x, const double ir[2], double dlam[2]) const;
   void air_gap_voltage(const double* x, const Branch& b, double e[2]) const;
   void set_rotor_coefficients();

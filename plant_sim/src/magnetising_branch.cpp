@@ -35,6 +35,31 @@ void MagnetisingBranch::solve_with_leakage(double w, double llr, double& psi, do
     l_inc = c.lm_incremental(0.0);
     return;
   }
+  if (!c.is_table()) {
+    // The inverse-power form is explicit in psi, i_m = psi (1 + (beta psi)^S) / L_mu: Newton on
+    // g(psi) = i_m(psi) + psi / llr - w in the bracket [0, llr w] (its psi_m(i_m) would be a
+    // root of its own at every step).
+    const double lmu = c.lm_unsaturated(), beta = c.beta(), s = c.exponent();
+    double lo = 0.0, hi = llr * w, x = w / (1.0 / lmu + 1.0 / llr);
+    double slope = 1.0 / lmu;  // d i_m / d psi
+    for (int it = 0; it < 100; ++it) {
+      const double bs = std::pow(beta * x, s);
+      const double g = x * (1.0 + bs) / lmu + x / llr - w;
+      slope = (1.0 + (s + 1.0) * bs) / lmu;
+      if (g == 0.0) break;
+      (g < 0.0 ? lo : hi) = x;
+      double next = x - g / (slope + 1.0 / llr);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      const bool done = std::fabs(next - x) <= 1e-15 * hi;
+      x = next;
+      if (done) break;
+    }
+    psi = x;
+    const double bs = std::pow(beta * x, s);
+    i_m = x * (1.0 + bs) / lmu;
+    l_inc = lmu / (1.0 + (s + 1.0) * bs);
+    return;
+  }
   // g(i) = i + psi_m(i) / llr - w, increasing, g(0) = -w < 0, g(w) > 0: Newton inside the bracket
   // from the linear branch's solution.
   double lo = 0.0, hi = w;
