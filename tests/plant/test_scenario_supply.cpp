@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "../common/scenario_file.h"
 #include "config/config_error.h"
@@ -59,6 +61,34 @@ TEST(SupplyScenario, StartTimeShortsTheTerminalsBefore) {
   }
   EXPECT_EQ(before, 0.0);
   EXPECT_GT(after, 1.0);  // the inrush
+}
+
+// A [supply] scenario (a zoo motor the fixed-point firmware could not run: the firmware is not in
+// the loop) whose motor file has a [thermal] table and no thermal model: a profile applies.
+std::string thermal_scenario(const std::string& name, const std::string& body) {
+  const std::string path = afo::test::scratch_file("afo_scenarios_", name + ".toml");
+  std::ofstream f(path);
+  f << "[scenario]\nname = \"" << name << "\"\nmotor = \"" << afo::test::source_path("motors/modelica_18p5kw.toml")
+    << "\"\nduration = 0.1\n\n[supply]\n\n" << body << "\n";
+  return path;
+}
+
+TEST(WindingTemperatureScenario, ProfileIsReadAndChecked) {
+  const afo::host::Scenario s = afo::host::load_scenario(
+      thermal_scenario("profile_ok", "[winding_temperature]\ntime = [0.0, 10.0]\nstator = [20.0, 90.0]\n"));
+  EXPECT_EQ(s.plant.temperature.profile_time, (std::vector<double>{0.0, 10.0}));
+  EXPECT_EQ(s.plant.temperature.profile_stator, (std::vector<double>{20.0, 90.0}));
+  EXPECT_TRUE(s.plant.temperature.profile_rotor.empty());
+  const std::string bad = thermal_scenario("profile_bad", "[winding_temperature]\ntime = [0.0, 10.0, 5.0]\n"
+                                                          "stator = [20.0, 90.0, 95.0]\nrotor = [20.0, 90.0]\n");
+  try {
+    afo::host::load_scenario(bad);
+    FAIL() << "accepted a decreasing time";
+  } catch (const afo::cfg::ConfigError& e) {
+    EXPECT_EQ(e.file(), bad);
+    EXPECT_EQ(e.line(), 9);
+    EXPECT_EQ(e.key(), "winding_temperature.time") << e.what();
+  }
 }
 
 struct BadTable {

@@ -53,7 +53,8 @@ Scenario load_scenario(const std::string& path) {
   doc.reject_unread_keys();
   // The firmware's coefficients must fit its fixed-point build (Q24) too: rejected before anything
   // runs, with the key that sets the quantity (hal_host/fixed_point_check.h).
-  reject_fixed_point_unsafe(s.drive, root, motor_file);
+  // (Not with a [supply]: the firmware is not in the loop.)
+  if (!s.plant.sine_supply.direct_on_line) reject_fixed_point_unsafe(s.drive, root, motor_file);
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include <string>
+#include <vector>
 
 #include "scenario_sections.h"
 
@@ -20,6 +21,16 @@ void read_supply(const TableView& root, Scenario& s) {
   sup.start = t->has("start") ? t->non_negative("start", "s") : 0.0;
   if (root.has("fault"))
     t->fail("", "with a [supply] the firmware is not in the loop: [[fault]] tables do not apply");
+}
+
+// A profile's temperatures [deg C]: one per time point, each in [-50, 250].
+std::vector<double> profile_temperatures(const TableView& t, const char* key, size_t points) {
+  std::vector<double> v = t.number_array(key);
+  if (v.size() != points)
+    t.fail(key, "has " + std::to_string(v.size()) + " points, time has " + std::to_string(points));
+  for (size_t k = 0; k < v.size(); ++k)
+    if (!(v[k] >= -50.0 && v[k] <= 250.0)) t.fail(key, "point " + std::to_string(k + 1) + ": must be in [-50, 250] deg C");
+  return v;
 }
 
 // [winding_temperature]: a scripted profile or the initial temperature of the motor file's
@@ -49,22 +60,8 @@ void read_winding_temperature(const TableView& root, Scenario& s) {
     if (!(w.profile_time[k] > w.profile_time[k - 1]))
       t->fail("time", "point " + std::to_string(k + 1) + ": times must increase");
   if (!t->has("stator")) t->fail("", "a profile needs stator [deg C]");
-  w.profile_stator = t->number_array("stator");
-  if (w.profile_stator.size() != w.profile_time.size())
-    t->fail("stator", "has " + std::to_string(w.profile_stator.size()) + " points, time has " +
-                          std::to_string(w.profile_time.size()));
-  for (size_t k = 0; k < w.profile_stator.size(); ++k)
-    if (!(w.profile_stator[k] >= -50.0 && w.profile_stator[k] <= 250.0))
-      t->fail("stator", "point " + std::to_string(k + 1) + ": must be in [-50, 250] deg C");
-  if (t->has("rotor")) {
-    w.profile_rotor = t->number_array("rotor");
-    if (w.profile_rotor.size() != w.profile_time.size())
-      t->fail("rotor", "has " + std::to_string(w.profile_rotor.size()) + " points, time has " +
-                           std::to_string(w.profile_time.size()));
-    for (size_t k = 0; k < w.profile_rotor.size(); ++k)
-      if (!(w.profile_rotor[k] >= -50.0 && w.profile_rotor[k] <= 250.0))
-        t->fail("rotor", "point " + std::to_string(k + 1) + ": must be in [-50, 250] deg C");
-  }
+  w.profile_stator = profile_temperatures(*t, "stator", w.profile_time.size());
+  if (t->has("rotor")) w.profile_rotor = profile_temperatures(*t, "rotor", w.profile_time.size());
 }
 
 }  // namespace
