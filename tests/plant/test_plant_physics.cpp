@@ -4,6 +4,7 @@
 // direct-on-line start and load point against its published equivalent circuit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -134,6 +135,58 @@ TEST(Saturation, NoLoadCurrentFollowsTheCurve) {
   EXPECT_LT(rel(i_meas, i_curve), 0.01);
   EXPECT_LT(rel(i_meas, i0), 1e-4);
   EXPECT_GT(i_meas, 1.2 * i_linear);  // saturated: more current than the unsaturated lm draws
+}
+
+// Gates off on a spinning saturated machine: the legs float through the diodes with the 2x2
+// transient inductance (a leg's current held at zero by its terminal potential), the currents
+// reach zero and stay there, and the rotor flux then decays by p lam = -Rr i_r + j w_r lam with
+// i_s = 0: |lam| = Llr i_r + psi_m(i_r), integrated here by RK4 as a scalar.
+TEST(Saturation, GatesOffCurrentsVanishAndFluxDecaysOnTheCurve) {
+  const afo::cfg::MotorParams motor = afo::cfg::load_motor_file(motor_path("motulator_2p2kw.toml"));
+  PlantConfig cfg;
+  cfg.motor = motor;
+  cfg.inverter.model = InverterModel::switching;
+  cfg.integrator.rtol = 1e-10;
+  cfg.integrator.atol_current = cfg.integrator.atol_flux = 1e-12;
+  Plant p(cfg);
+  p.set_imposed_speed(50.0);  // back-EMF well below the link
+  p.set_state(3.0, -1.0, 0.9, 0.0, 50.0);
+  double t_zero = -1.0, lam_zero = 0.0, imax_after = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    p.advance({0.5, 0.5, 0.5}, false);
+    const PlantTruth& x = p.truth();
+    const double ia = std::hypot(x.i_alpha, x.i_beta);
+    if (t_zero < 0.0 && ia == 0.0) {
+      t_zero = x.t;
+      lam_zero = std::hypot(x.lam_alpha, x.lam_beta);
+    } else if (t_zero >= 0.0) {
+      imax_after = std::max(imax_after, ia);
+    }
+  }
+  ASSERT_GT(t_zero, 0.0);
+  const double llr = motor.lr - motor.lm;
+  const auto rotor_current = [&](double lam) {  // Llr i + psi_m(i) = lam, by bisection
+    double lo = 0.0, hi = lam / llr;
+    for (int it = 0; it < 200; ++it) {
+      const double i = 0.5 * (lo + hi);
+      (llr * i + motor.psi_m(i) < lam ? lo : hi) = i;
+    }
+    return 0.5 * (lo + hi);
+  };
+  double lam = lam_zero;
+  const int n = 2000;
+  const double h = (p.time() - t_zero) / n;
+  for (int k = 0; k < n; ++k) {
+    const auto f = [&](double l) { return -motor.rr * rotor_current(l); };
+    const double k1 = f(lam), k2 = f(lam + 0.5 * h * k1), k3 = f(lam + 0.5 * h * k2), k4 = f(lam + h * k3);
+    lam += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  const double lam_plant = std::hypot(p.truth().lam_alpha, p.truth().lam_beta);
+  std::printf("gates off, saturated: currents zero after %.3f ms, then max |i| %.1e A; flux %.10f Wb (curve decay %.10f)\n",
+              t_zero * 1e3, imax_after, lam_plant, lam);
+  EXPECT_LT(t_zero, 10e-3);
+  EXPECT_EQ(imax_after, 0.0);
+  EXPECT_NEAR(lam_plant, lam, 1e-6 * lam_zero);
 }
 
 // --- iron loss -------------------------------------------------------------------------------
