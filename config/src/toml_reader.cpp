@@ -7,6 +7,8 @@
 namespace afo::cfg {
 
 namespace {
+thread_local KeyLog* active_key_log = nullptr;
+
 int line_of_node(const toml::node* n, int fallback) {
   if (n && n->source().begin.line > 0) return static_cast<int>(n->source().begin.line);
   return fallback;
@@ -26,12 +28,16 @@ std::string TableView::key_path(std::string_view key) const {
 }
 
 const toml::node* TableView::node(std::string_view key) const {
+  KeyLog::record(doc_->file(), key_path(key));
   const toml::node* n = table_ ? table_->get(key) : nullptr;
   if (n) doc_->mark_read(key_path(key));
   return n;
 }
 
-bool TableView::has(std::string_view key) const { return table_ && table_->get(key) != nullptr; }
+bool TableView::has(std::string_view key) const {
+  KeyLog::record(doc_->file(), key_path(key));
+  return table_ && table_->get(key) != nullptr;
+}
 
 int TableView::line_of(std::string_view key) const {
   const toml::node* n = table_ ? table_->get(key) : nullptr;
@@ -203,6 +209,21 @@ void TomlReader::reject_unread_keys() const {
   if (!unread.empty())
     throw ConfigError(file_, unread.front().second, unread.front().first,
                       "unknown key (misspelt, or not valid in this section)");
+}
+
+KeyLog::KeyLog() : previous_(active_key_log) { active_key_log = this; }
+KeyLog::~KeyLog() { active_key_log = previous_; }
+
+void KeyLog::record(const std::string& file, const std::string& dotted) {
+  if (!active_key_log) return;
+  std::string key;  // "fault[3].kind" -> "fault[].kind"
+  for (size_t i = 0; i < dotted.size(); ++i) {
+    key += dotted[i];
+    if (dotted[i] == '[') {
+      while (i + 1 < dotted.size() && dotted[i + 1] != ']') ++i;
+    }
+  }
+  active_key_log->keys_[file].insert(key);
 }
 
 std::string resolve_relative(const std::string& referring_file, const std::string& path) {

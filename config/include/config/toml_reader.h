@@ -3,6 +3,7 @@
 // line of the offending node, checks units/ranges in one place, and rejects keys nobody read
 // (a misspelt key is an error, not a silently ignored setting).
 #include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -77,6 +78,24 @@ class TomlReader {
   std::string file_;
   toml::table table_;
   std::set<std::string> read_;
+};
+
+// The keys the readers ask for (has, a value or a table; whether the file has them or not), by
+// file, with array indices as "[]" ("fault[].kind"). While a KeyLog lives, every TableView of
+// this thread records into it (the innermost one, if several). tests/docs compares these keys
+// with the tables of docs/file-formats.md.
+class KeyLog {
+ public:
+  KeyLog();
+  ~KeyLog();
+  KeyLog(const KeyLog&) = delete;
+  KeyLog& operator=(const KeyLog&) = delete;
+  const std::map<std::string, std::set<std::string>>& keys() const { return keys_; }
+  static void record(const std::string& file, const std::string& dotted);  // no-op without a log
+
+ private:
+  std::map<std::string, std::set<std::string>> keys_;
+  KeyLog* previous_;
 };
 
 // Relative paths inside a file are taken relative to that file's folder.
