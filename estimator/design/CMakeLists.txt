@@ -4,7 +4,10 @@ add_library(afo_design STATIC src/analysis.cpp src/design_file.cpp)
 target_include_directories(afo_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(afo_design PUBLIC afo_config afo_estimator_research Eigen3::Eigen PRIVATE afo_warnings)
 
-add_executable(afodrive-design src/main.cpp)
+# The program: main.cpp is the command line and the order of the analyses, one function each
+# (src/analyses.h).
+add_executable(afodrive-design src/main.cpp src/design_output.cpp src/analysis_observer.cpp
+               src/analysis_adaptation.cpp src/analysis_maps.cpp src/emit_config.cpp src/low_speed_map.cpp)
 target_link_libraries(afodrive-design PRIVATE afo_design afo_hal_host CLI11::CLI11 afo_warnings)
 target_compile_definitions(afodrive-design PRIVATE
   AFO_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_design.py"
