@@ -1,6 +1,6 @@
 // The lists of the docs against the code: every program of tools/ and afodrive-design has a
 // section in docs/tools.md (and every program section there exists); the trace columns of
-// docs/trace-columns.md are trace_columns(), in order.
+// docs/trace-columns.md (its table headed "# | column | ...") are trace_columns(), in order.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -80,9 +80,10 @@ TEST(TraceColumnsDoc, TheTableListsEveryColumnInOrder) {
     if (cells.empty()) {
       column_cell = -1;
     } else if (line.find("|---") != std::string::npos) {
+      // The column table: its first header cell is "#" (the band table also has a "column").
       const std::vector<std::string> h = split_row(prev);
       column_cell = -1;
-      for (size_t i = 0; i < h.size(); ++i)
+      for (size_t i = 0; i < h.size() && !h.empty() && h[0] == "#"; ++i)
         if (h[i] == "column") column_cell = static_cast<int>(i);
     } else if (column_cell >= 0 && static_cast<int>(cells.size()) > column_cell) {
       for (const std::string& t : backticked(cells[static_cast<size_t>(column_cell)])) documented.push_back(t);

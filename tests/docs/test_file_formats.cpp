@@ -171,7 +171,8 @@ std::string write_scratch(const toml::table& t, Format f) {
   static int n = 0;
   const char* suffix = f == Format::motor ? ".motor.toml" : f == Format::configuration ? ".config.toml" : ".toml";
   const std::string path = afo::test::scratch_file("docs_test", "f" + std::to_string(++n) + suffix);
-  std::ofstream(path) << toml::toml_formatter(t) << "\n";
+  std::ofstream out(path);
+  out << toml::toml_formatter(t) << "\n";
   return path;
 }
 
@@ -352,10 +353,11 @@ std::vector<toml::table> other_values(const toml::table& v, const DocRow& r) {
   std::vector<std::string> lits;
   const toml::node& n = *v.get("v");
   if (auto b = n.value_exact<bool>()) lits.push_back(*b ? "false" : "true");
-  else if (auto i = n.value_exact<int64_t>()) {
+  if (auto i = n.value_exact<int64_t>())
     for (int64_t x : {*i + 1, *i - 1, *i * 2, *i + 7}) lits.push_back(std::to_string(x));
-  } else if (auto x = n.value_exact<double>()) {
-    for (double y : {*x * 1.25 + 0.125, *x * 0.8, *x + 1.0, 0.5, *x * 0.5 + 1e-3}) {
+  if (auto x = n.value<double>(); x && !n.is_boolean()) {
+    // Also small steps: a number whose range is narrow near its default (a dead time of 0 s).
+    for (double y : {*x * 1.25 + 0.125, *x * 0.8, *x + 1.0, 0.5, *x * 0.5 + 1e-3, *x * 1.01 + 1e-6}) {
       char buf[40];
       std::snprintf(buf, sizeof buf, "%.9g", y);
       std::string s = buf;
