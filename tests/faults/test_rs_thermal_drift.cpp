@@ -22,7 +22,7 @@ struct DriftFigures {
   // Printed for comparison only: max over 10 ms blocks of the mean of |omega_hat_obs - omega_m|
   // (the absolute value inside the mean), which this test used before. With about 0.38 rad/s of
   // ISR-rate noise on the realistic estimate that figure is ~0.3 rad/s even for an unbiased
-  // estimate and measures the noise, not the error (docs/results.md, low-speed error budget).
+  // estimate and measures the noise, not the error (docs/reliability.md, section 4).
   double max_mean_abs_error = 0.0;
   double max_rs_error = 0.0;    // max |rs_hat / rs_true - 1| after 5 s
   int fault = 0;

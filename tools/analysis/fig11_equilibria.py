@@ -14,7 +14,7 @@ The published gain (docs/equations.md 7.4) is available as design="published". E
 eigenvalues of the numerical Jacobian. No discretisation, no limits: a design aid, the closed-loop
 host simulation is the reference.
 
-Usage: /usr/bin/python3 tools/analysis/fig11_equilibria.py   (prints the tables of docs/results.md)
+Usage: /usr/bin/python3 tools/analysis/fig11_equilibria.py   (prints its tables)
 """
 import warnings
 import numpy as np

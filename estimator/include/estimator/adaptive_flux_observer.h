@@ -16,7 +16,7 @@
 // |F h| <= 0.25 at 500 rad/s the third-order truncation error is below 2e-4 per step, and it
 // damps (not amplifies) a pure rotation, unlike forward Euler and the second order. Because the
 // inverter holds the voltage over the period (zero-order hold), a model discretised this way has
-// no sampling bias in steady state (measured in tests/estimator and tests/replay, docs/results.md).
+// no sampling bias in steady state (measured in tests/estimator and tests/replay).
 //
 // Timing per ISR k: the state holds the prediction x_hat(k) made at k-1. step() compares it with
 // the current measured at k, updates the adaptive parameters, then predicts x_hat(k+1) with the

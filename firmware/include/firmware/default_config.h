@@ -43,7 +43,7 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   ctl.voltage_margin = 0.95f;
   // Width of the smooth dead-time characteristic: 5 mA for the paper motor (scaled with the
   // current rating). Measured on paper_fig12/13 (realistic): 2-15 mA give 0.22-0.28 rad/s worst
-  // segment error at 3 rad/s, 25 mA 0.33, 50 mA 0.40, 100 mA 0.79 (docs/results.md).
+  // segment error at 3 rad/s, 25 mA 0.33, 50 mA 0.40, 100 mA 0.79 (when the value was chosen).
   ctl.deadtime_current_band = 0.005f * m.max_current / 2.5f;
   ctl.deadtime_compensation = board.dead_time > 0.0f || board.device_drop > 0.0f;
   ctl.encoder_bandwidth = 300.0f;

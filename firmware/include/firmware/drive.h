@@ -181,7 +181,8 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // error drifted it by -2.5 rad/s over the second half of magnetising in Fig. 11) and starts the
   // speed loop on a wrong estimate, against a braked rotor. From a running start the estimate
   // is observable again within a slip period. (Adapting over the second half, as before, sent 3 of
-  // 6 noise seeds of Fig. 11 to the mirror solution of docs/results.md; none with this rule.)
+  // 6 noise seeds of Fig. 11 to its mirror solution, the same terminal behaviour with Rs a few per
+  // cent low and the rotor turning; none with this rule.)
   oin.adapt_speed = !magnetising || p.mode != kModeSensorless;
   oin.adapt_rs = cmd.rs_adaptation && !magnetising;
   est::observer_step_with(laws, p.observer, s.observer, oin);
@@ -341,7 +342,7 @@ inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveStat
         // The zero-current code to a fraction of a count: with about one count of noise the mean
         // of the codes resolves the offset to ~1/sqrt(N) count, and a remainder rounded away (up
         // to half a count, 1.2 mA at 5 A) is a stationary current error that the low-speed
-        // estimator turns into a speed ripple at the stator frequency (docs/results.md).
+        // estimator turns into a speed ripple at the stator frequency.
         for (int k = 0; k < 3; ++k) {
           const int32_t whole = s.offset_sum[k] / p.calibration_samples;  // codes are >= 0
           s.offset[k] = whole;

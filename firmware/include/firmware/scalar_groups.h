@@ -12,7 +12,7 @@
 //  - estimator in Q27 (range +-16, resolution 7.5e-9): its signals are per unit and bounded by its
 //    own guards (flux below 3 x rated, speed clamped at 1.5 x max speed, |i| below the overcurrent
 //    trip, about 3 pu on the paper motor), and its per-step increments are small differences of
-//    O(1) numbers, where Q24's resolution (6e-8) biased the low-speed estimate (docs/results.md).
+//    O(1) numbers, where Q24's resolution (6e-8) biased the low-speed estimate.
 //    The largest estimator intermediates are checked per motor by the Q-format validation of the
 //    scenario loader.
 #include "numeric/fixed.h"
