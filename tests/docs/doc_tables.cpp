@@ -2,7 +2,6 @@
 
 #include <cctype>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,6 +21,20 @@ std::string first_word_lower(const std::string& s) {
     w += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   }
   return w;
+}
+// table.key, with "[]" after a part for an array of tables: [a-z_][a-z0-9_]*(\[\])? joined by '.'.
+// (No std::regex: GCC 12's <regex> trips -Wmaybe-uninitialized under the sanitizer build.)
+bool is_key_path(const std::string& k) {
+  size_t i = 0;
+  while (true) {
+    if (i >= k.size() || !(std::islower(static_cast<unsigned char>(k[i])) || k[i] == '_')) return false;
+    while (i < k.size() && (std::islower(static_cast<unsigned char>(k[i])) || std::isdigit(static_cast<unsigned char>(k[i])) || k[i] == '_'))
+      ++i;
+    if (k.compare(i, 2, "[]") == 0) i += 2;
+    if (i == k.size()) return true;
+    if (k[i] != '.') return false;
+    ++i;
+  }
 }
 bool is_rule(const std::string& line) {  // |---|---|
   const std::string t = trim(line);
@@ -69,7 +82,6 @@ std::vector<std::string> backticked(const std::string& cell) {
 }
 
 std::vector<DocRow> key_rows(const std::string& markdown, const std::string& heading) {
-  static const std::regex key_re(R"(^[a-z_][a-z0-9_]*(\[\])?(\.[a-z_][a-z0-9_]*(\[\])?)*$)");
   std::istringstream in(markdown);
   std::string line;
   int n = 0;
@@ -96,7 +108,7 @@ std::vector<DocRow> key_rows(const std::string& markdown, const std::string& hea
     } else if (!header.empty() && header[0] == "key") {
       const std::vector<std::string> cells = split_row(line);
       const std::vector<std::string> first = backticked(cells.empty() ? "" : cells[0]);
-      if (first.size() == 1 && cells[0] == "`" + first[0] + "`" && std::regex_match(first[0], key_re)) {
+      if (first.size() == 1 && cells[0] == "`" + first[0] + "`" && is_key_path(first[0])) {
         DocRow r;
         r.key = first[0];
         r.line = n;

@@ -3,8 +3,8 @@
 // docs/trace-columns.md (its table headed "# | column | ...") are trace_columns(), in order.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -23,15 +23,23 @@ using afo::test::source_path;
 // The programs: the executables that tools/ and estimator/design add, and the scripts of tools/.
 std::set<std::string> programs() {
   std::set<std::string> out;
-  const std::regex exe(R"(add_executable\(\s*([A-Za-z0-9_-]+))");
   std::vector<fs::path> lists = {source_path("estimator/design/CMakeLists.txt")};
   for (const auto& e : fs::recursive_directory_iterator(source_path("tools"))) {
     if (e.path().filename() == "CMakeLists.txt") lists.push_back(e.path());
     if (e.path().extension() == ".py") out.insert(e.path().filename().string());
   }
   for (const fs::path& p : lists) {
+    // add_executable(NAME ...); no std::regex (GCC 12's <regex> trips -Wmaybe-uninitialized
+    // under the sanitizer build).
     const std::string text = read_text(p.string());
-    for (std::sregex_iterator it(text.begin(), text.end(), exe), end; it != end; ++it) out.insert((*it)[1]);
+    const std::string call = "add_executable(";
+    for (size_t at = text.find(call); at != std::string::npos; at = text.find(call, at + 1)) {
+      size_t i = at + call.size();
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      std::string name;
+      while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_' || text[i] == '-')) name += text[i++];
+      if (!name.empty()) out.insert(name);
+    }
   }
   return out;
 }
