@@ -55,7 +55,7 @@ MUTATIONS = [
      "  if (gates_on && s.vdc < p.vdc_min) trip(s, kFaultUndervoltage);\n", "  (void)gates_on;\n",
      FAULT_TESTS, FAULT_TARGETS),
     ("overspeed", 5, "overspeed", P + "overspeed.h",
-     "  if (!(num::abs(s.omega_r) > p.overspeed)) return false;\n", "  return false;\n", FAULT_TESTS, FAULT_TARGETS),
+     "  if (!(num::abs(s.omega_r) > p.overspeed)) return false;\n", "  (void)p;\n  return false;\n", FAULT_TESTS, FAULT_TARGETS),
     ("adc_rail", 6, "ADC rail", P + "measurement.h",
      "    if (at_rail(static_cast<int32_t>(adc.current[k]), p.adc_max)) trip(s, kFaultAdcRail);\n",
      "    (void)k;\n", FAULT_TESTS, FAULT_TARGETS),
@@ -66,7 +66,7 @@ MUTATIONS = [
      "  for (int k = 0; k < 3; ++k)\n    if (at_rail(static_cast<int32_t>(adc.current[k]), p.adc_max)) trip(s, kFaultAdcRail);\n",
      FAULT_TESTS, FAULT_TARGETS),
     ("estimator_non_finite", 7, "estimator guard: non-finite state", "estimator/include/estimator/adaptive_flux_observer.h",
-     "  if (!num::is_finite(sum)) {\n", "  if (false) {\n", FAULT_TESTS, FAULT_TARGETS),
+     "  if (!num::is_finite(sum)) {\n", "  (void)sum;\n  if (false) {\n", FAULT_TESTS, FAULT_TARGETS),
     ("estimator_flux", 8, "estimator guard: flux beyond max_flux_rel", "estimator/include/estimator/adaptive_flux_observer.h",
      "  if (num::norm2(lam_next) > p.max_flux_sq) {\n", "  if (false) {\n", FAULT_TESTS, FAULT_TARGETS),
     ("estimator_speed", 9, "estimator guard: speed at its clamp", "estimator/include/estimator/adaptive_flux_observer.h",
@@ -91,7 +91,7 @@ MUTATIONS = [
     ("rs_at_clamp", 16, "Rs at its clamp", P + "estimator_faults.h",
      "    if (++s.rs_clamp_count > p.rs_clamp_steps) {\n", "    if (false) {\n", FAULT_TESTS, FAULT_TARGETS),
     ("invalid_command", 17, "non-finite command", P + "command.h",
-     "    trip(s, kFaultInvalidCommand);\n", "", FAULT_TESTS, FAULT_TARGETS),
+     "    trip(s, kFaultInvalidCommand);\n", "    (void)s;\n", FAULT_TESTS, FAULT_TARGETS),
     ("command_speed_clamp", "-", "speed reference clamped to max_speed", P + "command.h",
      "  c.speed_ref = num::clamp(c.speed_ref, -p.speed_ref_max, p.speed_ref_max);\n", "", FAULT_TESTS, FAULT_TARGETS),
     ("wrap_pi_loop", "-", "bounded wrap_pi (the old loop back)", "numeric/include/numeric/scalar.h",
@@ -116,7 +116,7 @@ MUTATIONS = [
      "  const T ff_q = omega_e * (p.x_sigma * i_ref.re + p.lm_over_lr * lam_r);\n",
      "  const T ff_q = omega_e * (p.x_sigma * i_ref.re) + T(0.0f) * lam_r;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
     ("deadtime_compensation_off", "-", "modulator: dead-time compensation never applied", "control/include/control/modulator.h",
-     "  if (p.compensate) dead_time_losses(p, vdc, i_expected, loss);\n", "  (void)i_expected;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
+     "  if (p.compensate) dead_time_losses(p, vdc, i_expected, loss);\n", "  (void)p;\n  (void)vdc;\n  (void)i_expected;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
     ("deadtime_compensation_sign", "-", "modulator: dead-time compensation with the wrong sign", "control/include/control/modulator.h",
      "  for (int k = 0; k < 3; ++k) v[k] = v[k] + loss[k];\n", "  for (int k = 0; k < 3; ++k) v[k] = v[k] - loss[k];\n",
      FOCUSED_TESTS, FOCUSED_TARGETS),
@@ -326,7 +326,9 @@ def main():
             with open(path, "w") as f:
                 f.write(source.replace(text, replacement))
             if not build(build_dir, targets, args.jobs, log):
-                rows.append((mid, code, what, rel, "caught by the build (does not compile)", []))
+                # Not a result: the mutation itself is malformed (for example an unused variable
+                # under -Werror), so the tests never ran. Fix the replacement text.
+                rows.append((mid, code, what, rel, "INVALID: the mutated source does not compile", []))
                 continue
             ok, failed = failed_tests(build_dir, selection, args.jobs, log)
             result = "NOT CAUGHT" if ok else f"caught ({len(failed)} failing)"
@@ -342,7 +344,7 @@ def main():
     for (mid, code, what, rel, result, failed) in rows:
         shown = ", ".join(f"`{t}`" for t in failed[:6]) + (f" and {len(failed) - 6} more" if len(failed) > 6 else "")
         print(f"| {code} | {what} | `{mid}` | `{rel}` | {result} | {shown} |")
-    missed = [r for r in rows if r[4] == "NOT CAUGHT" or r[4].startswith("STALE")]
+    missed = [r for r in rows if r[4] == "NOT CAUGHT" or r[4].startswith("STALE") or r[4].startswith("INVALID")]
     return 1 if missed else 0
 
 
