@@ -279,3 +279,38 @@ TEST(FixedGenericTemplates, ScalarAndComplexTemplatesWorkOverFixed) {
 }
 
 }  // namespace
+
+// The division and the root in the estimator's Q27 (and the root's largest Q, 28) through their
+// 32-bit word algorithms (fixed_detail::divide_64_by_32, isqrt_shifted) against exact 128-bit
+// arithmetic, with divisors whose normalisation shifts and digit corrections cover every branch.
+template <int Q>
+void check_division_and_root(uint32_t seed) {
+  typedef afo::num::Fixed<Q> G;
+  std::vector<int32_t> v = sample_raws(20000, seed);
+  for (int32_t s = 0; s < 31; ++s) {  // every leading-zero count of the divisor, both signs
+    v.push_back(static_cast<int32_t>(1u << s));
+    v.push_back(static_cast<int32_t>((1u << s) | 0xFFFFu) & kMax);
+    v.push_back(-static_cast<int32_t>(1u << s));
+  }
+  for (size_t i = 0; i + 1 < v.size(); ++i) {
+    if (v[i + 1] == 0) continue;
+    const __int128 n = static_cast<__int128>(v[i]) * (static_cast<int64_t>(1) << Q);
+    const __int128 q = n / v[i + 1];
+    const int64_t sat = static_cast<int64_t>(std::min<__int128>(kMax, std::max<__int128>(kMin, q)));
+    ASSERT_EQ((G::from_raw(v[i]) / G::from_raw(v[i + 1])).raw(), sat) << "Q" << Q << ": " << v[i] << " / " << v[i + 1];
+  }
+  for (int32_t r : v) {
+    if (r <= 0) continue;
+    const unsigned __int128 x = static_cast<unsigned __int128>(r) << Q;
+    const unsigned __int128 s = static_cast<uint32_t>(afo::num::sqrt(G::from_raw(r)).raw());
+    ASSERT_TRUE(s * s <= x && (s + 1) * (s + 1) > x) << "Q" << Q << ": " << r;
+    ASSERT_EQ(s, afo::num::fixed_detail::isqrt64(static_cast<uint64_t>(x)));
+  }
+}
+
+TEST(FixedFunctions, DivisionAndSqrtExactInEveryQOfTheFirmware) {
+  check_division_and_root<24>(11);
+  check_division_and_root<27>(12);
+  check_division_and_root<28>(13);
+  check_division_and_root<1>(14);
+}

@@ -1,5 +1,7 @@
 // afo-pil-bench: the ISR's cost on the Cortex-M4F under QEMU over a recorded closed-loop run.
-//   afo-pil-bench [--fixed] [SCENARIO.toml [SECONDS]]
+//   afo-pil-bench [--fixed] [--elf IMAGE.elf] [SCENARIO.toml [SECONDS]]
+//     (--elf: another build of the replay image, e.g. with other compiler flags, instead of the
+//      one this build made)
 //     (defaults: scenarios/paper_fig12_reversal_3.toml, the heaviest ISR: switching inverter with
 //      dead-time compensation, Rs adaptation on from 0.5 s, reversals through zero; its duration)
 // Prints instructions per ISR call (worst and mean, overall and per drive state), the timer
@@ -38,7 +40,13 @@ int main(int argc, char** argv) {
     --argc;
     ++argv;
   }
-  const std::string elf = fixed ? AFO_PIL_M4_FIXED_ELF : AFO_PIL_M4_ELF, qemu = AFO_QEMU_ARM, size_tool = AFO_ARM_SIZE_TOOL;
+  std::string elf = fixed ? AFO_PIL_M4_FIXED_ELF : AFO_PIL_M4_ELF;
+  if (argc > 2 && std::string(argv[1]) == "--elf") {
+    elf = argv[2];
+    argc -= 2;
+    argv += 2;
+  }
+  const std::string qemu = AFO_QEMU_ARM, size_tool = AFO_ARM_SIZE_TOOL;
   if (elf.empty() || qemu.empty() || !std::filesystem::exists(elf)) {
     std::printf("afo-pil-bench: skipped (needs arm-none-eabi-g++ and qemu-system-arm; image: '%s')\n", elf.c_str());
     return 0;

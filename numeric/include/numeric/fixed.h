@@ -69,7 +69,7 @@ inline int32_t round_shift(int32_t v, int n) {
   if (n <= 0) return v;
   return wrap64((static_cast<int64_t>(v) + (static_cast<int64_t>(1) << (n - 1))) >> n);
 }
-// floor(sqrt(v)), exact, digit by digit.
+// floor(sqrt(v)), exact, digit by digit (the reference of isqrt_shifted; any v).
 inline uint64_t isqrt64(uint64_t v) {
   uint64_t rem = v, root = 0;
   uint64_t bit = static_cast<uint64_t>(1) << 62;
@@ -84,6 +84,81 @@ inline uint64_t isqrt64(uint64_t v) {
     bit >>= 2;
   }
   return root;
+}
+// Leading zero bits of a 32-bit word (32 for 0): one instruction with GCC/Clang (CLZ on the
+// Cortex-M), a five-step binary search elsewhere (TI cl2000 has its own intrinsic, not used here).
+inline int32_t leading_zeros(uint32_t x) {
+  if (x == 0u) return 32;
+#if defined(__GNUC__) && !defined(__TI_COMPILER_VERSION__)
+  return static_cast<int32_t>(__builtin_clzl(static_cast<unsigned long>(x))) -
+         static_cast<int32_t>(8 * sizeof(unsigned long) - 32);
+#else
+  int32_t n = 0;
+  if (x <= 0x0000FFFFu) { n += 16; x <<= 16; }
+  if (x <= 0x00FFFFFFu) { n += 8; x <<= 8; }
+  if (x <= 0x0FFFFFFFu) { n += 4; x <<= 4; }
+  if (x <= 0x3FFFFFFFu) { n += 2; x <<= 2; }
+  if (x <= 0x7FFFFFFFu) { n += 1; }
+  return n;
+#endif
+}
+// Two more result bits of the digit-by-digit root from the two bits `pair` of the radicand.
+// After k result bits the remainder is at most 2 root < 2^(k+1), so for a root below 2^30 the
+// shifted remainder stays below 2^32: the whole root in 32-bit arithmetic.
+inline void isqrt_step(uint32_t& rem, uint32_t& root, uint32_t pair) {
+  rem = (rem << 2) | pair;
+  const uint32_t trial = (root << 2) | 1u;
+  root <<= 1;
+  if (rem >= trial) {
+    rem -= trial;
+    root |= 1u;
+  }
+}
+// floor(sqrt(raw 2^q)) for raw < 2^31 and q in [0, 28] (the radicand below 2^59, the root below
+// 2^30): the same bits as isqrt64 (tests/numeric/test_fixed.cpp), in 32-bit words and starting at
+// the radicand's leading bit pair, so a per-unit value costs about 25 steps instead of 31 steps on
+// 64-bit words plus the search for the leading bit.
+inline uint32_t isqrt_shifted(uint32_t raw, int32_t q) {
+  const uint32_t hi = q == 0 ? 0u : raw >> (32 - q);
+  const uint32_t lo = raw << q;
+  uint32_t rem = 0u, root = 0u;
+  if (hi != 0u) {
+    for (int32_t shift = (31 - leading_zeros(hi)) & ~static_cast<int32_t>(1); shift >= 0; shift -= 2)
+      isqrt_step(rem, root, (hi >> shift) & 3u);
+    for (int32_t shift = 30; shift >= 0; shift -= 2) isqrt_step(rem, root, (lo >> shift) & 3u);
+  } else if (lo != 0u) {
+    for (int32_t shift = (31 - leading_zeros(lo)) & ~static_cast<int32_t>(1); shift >= 0; shift -= 2)
+      isqrt_step(rem, root, (lo >> shift) & 3u);
+  }
+  return root;
+}
+// floor((n1 2^32 + n0) / d) for n1 < d (the quotient fits 32 bits), exact: long division in
+// 16-bit digits with the processor's 32-bit divide (Hacker's Delight, divlu), about 40
+// instructions on the Cortex-M4 where the C library's 64-bit divide takes a few hundred.
+inline uint32_t divide_64_by_32(uint32_t n1, uint32_t n0, uint32_t d) {
+  const uint32_t base = 65536u;
+  const int32_t s = leading_zeros(d);
+  d <<= s;
+  const uint32_t d1 = d >> 16, d0 = d & 0xFFFFu;
+  const uint32_t n32 = s == 0 ? n1 : (n1 << s) | (n0 >> (32 - s));
+  const uint32_t n10 = n0 << s;
+  const uint32_t n_1 = n10 >> 16, n_0 = n10 & 0xFFFFu;
+  uint32_t q1 = n32 / d1;
+  uint32_t rhat = n32 - q1 * d1;
+  while (q1 >= base || q1 * d0 > ((rhat << 16) | n_1)) {  // at most twice
+    --q1;
+    rhat += d1;
+    if (rhat >= base) break;
+  }
+  const uint32_t n21 = ((n32 << 16) | n_1) - q1 * d;  // modulo 2^32: the true value is below d
+  uint32_t q0 = n21 / d1;
+  rhat = n21 - q0 * d1;
+  while (q0 >= base || q0 * d0 > ((rhat << 16) | n_0)) {
+    --q0;
+    rhat += d1;
+    if (rhat >= base) break;
+  }
+  return (q1 << 16) | q0;
 }
 // Q30 helpers for the function kernels.
 inline int32_t mul_q30(int32_t a, int32_t b) { return wrap64((static_cast<int64_t>(a) * b) >> 30); }
@@ -172,8 +247,11 @@ class Fixed {
   Fixed operator/(Fixed b) const {
     if (b.raw_ == 0) return raw_ < 0 ? min() : max();
     const bool negative = (raw_ < 0) != (b.raw_ < 0);
-    const uint64_t n = static_cast<uint64_t>(fixed_detail::magnitude(raw_)) << Q;
-    return from_raw(fixed_detail::signed_saturate(negative, n / fixed_detail::magnitude(b.raw_)));
+    // |a| 2^Q / |b| with the numerator in two words; a quotient of 2^32 or more saturates anyway.
+    const uint32_t a = fixed_detail::magnitude(raw_), d = fixed_detail::magnitude(b.raw_);
+    const uint32_t n1 = a >> (32 - Q), n0 = a << Q;
+    if (n1 >= d) return negative ? min() : max();
+    return from_raw(fixed_detail::signed_saturate(negative, fixed_detail::divide_64_by_32(n1, n0, d)));
   }
   Fixed& operator+=(Fixed b) { return *this = *this + b; }
   Fixed& operator-=(Fixed b) { return *this = *this - b; }
@@ -251,8 +329,8 @@ struct ScalarOps<Fixed<Q> > {
   static F div(F num, F den) { return num / den; }
   static F sqrt(F x) {
     if (x.raw() <= 0) return F();
-    const uint64_t v = static_cast<uint64_t>(static_cast<uint32_t>(x.raw())) << Q;
-    return F::from_raw(static_cast<int32_t>(fixed_detail::isqrt64(v)));
+    (void)sizeof(char[Q <= 28 ? 1 : -1]);  // isqrt_shifted's range
+    return F::from_raw(static_cast<int32_t>(fixed_detail::isqrt_shifted(static_cast<uint32_t>(x.raw()), Q)));
   }
   static void sin_cos(F theta, F& sin_out, F& cos_out) {
     int32_t s, c;
