@@ -2,6 +2,7 @@
 #   make demo   installs missing Debian packages (as root), builds, runs the default scenario
 #   make test   the same set-up, then every test through CTest
 #   make bench  benchmarks (not part of make test)
+#   make fuzz   every fuzz target for FUZZ_RUNS executions (not part of make test)
 DEB_PACKAGES := cmake make g++ libeigen3-dev libsundials-dev libtomlplusplus-dev libcli11-dev \
                 libgtest-dev zlib1g-dev python3-matplotlib python3-numpy \
                 gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm clang libclang-rt-14-dev
@@ -9,7 +10,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 SHELL := /bin/bash
 PRESET ?= release
 
-.PHONY: deps configure build demo test test-asan bench update-traces clean
+.PHONY: deps configure build demo test test-asan bench fuzz update-traces clean
 
 deps:
 	@missing=""; for p in $(DEB_PACKAGES); do \
@@ -65,6 +66,21 @@ bench: build
 	./build/$(PRESET)/tests/pil/afo-pil-bench scenarios/paper_fig15_reversal_250_fw.toml
 	./build/$(PRESET)/tests/pil/afo-pil-bench scenarios/default.toml
 	./build/$(PRESET)/tests/pil/afo-pil-bench --fixed
+
+# Each libFuzzer target (tests/fuzz: motor, scenario, trace, design and replay inputs) for FUZZ_RUNS
+# executions, or FUZZ_SECONDS per target if that is set and ends first, on a fresh copy of its seed
+# corpus, one after the other; prints executions and coverage per target and fails on the first
+# finding (its input is kept in build/PRESET/fuzz_runs_KIND/artifacts). make test runs the same
+# targets for a few seconds each.
+FUZZ_RUNS ?= 1000000
+FUZZ_SECONDS ?=
+FUZZ_TARGETS := motor scenario trace design replay
+fuzz: build
+	@for k in $(FUZZ_TARGETS); do \
+	  ASAN_OPTIONS=detect_leaks=1 cmake -DFUZZER=build/$(PRESET)/fuzz/fuzz_$$k -DSEEDS=tests/fuzz/corpus/$$k \
+	    -DWORK=build/$(PRESET)/fuzz_runs_$$k -DRUNS=$(FUZZ_RUNS) -DSECONDS=$(FUZZ_SECONDS) -DROOT=$(CURDIR) \
+	    -P tests/fuzz/run_fuzzer.cmake || exit 1; \
+	done
 
 # Re-record the committed regression traces (tests/traces/NAME.csv.gz: 1 ms rows, the regression
 # columns, gzip; docs/trace-columns.md), after an intended change: the change of those files is

@@ -7,6 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 get_filename_component(AFO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 find_package(tomlplusplus REQUIRED)
 find_package(ZLIB REQUIRED)  # trace.cpp reads compressed traces
+find_package(Eigen3 REQUIRED NO_MODULE)  # the design file's header declares the analysis types
 set(AFO_PARSER_SOURCES
   ${AFO_ROOT}/config/src/toml_reader.cpp ${AFO_ROOT}/config/src/motor_file.cpp
   ${AFO_ROOT}/config/src/motor_tables.cpp ${AFO_ROOT}/config/src/motor_params.cpp
@@ -15,14 +16,17 @@ set(AFO_PARSER_SOURCES
   ${AFO_ROOT}/hal/host/src/scenario_plant.cpp ${AFO_ROOT}/hal/host/src/scenario_faults.cpp
   ${AFO_ROOT}/hal/host/src/scenario_firmware.cpp ${AFO_ROOT}/hal/host/src/drive_config_io.cpp ${AFO_ROOT}/hal/host/src/trace.cpp
   ${AFO_ROOT}/hal/host/src/fixed_point_check.cpp)
-foreach(kind MOTOR SCENARIO TRACE)
+# Sources beyond the parsers that a target's entry point needs.
+set(AFO_FUZZ_DESIGN_SOURCES ${AFO_ROOT}/estimator/design/src/design_file.cpp ${AFO_ROOT}/estimator/design/src/analysis.cpp)
+set(AFO_FUZZ_REPLAY_SOURCES ${AFO_ROOT}/hal/host/src/estimator_replay.cpp ${AFO_ROOT}/hal/host/src/trace_stats.cpp)
+foreach(kind MOTOR SCENARIO TRACE DESIGN REPLAY)
   string(TOLOWER ${kind} name)
-  add_executable(fuzz_${name} src/fuzz_inputs.cpp ${AFO_PARSER_SOURCES})
+  add_executable(fuzz_${name} src/fuzz_inputs.cpp ${AFO_PARSER_SOURCES} ${AFO_FUZZ_${kind}_SOURCES})
   target_compile_definitions(fuzz_${name} PRIVATE AFO_FUZZ_${kind}=1)
   target_include_directories(fuzz_${name} PRIVATE ${AFO_ROOT}/config/include ${AFO_ROOT}/hal/host/include
     ${AFO_ROOT}/plant_sim/include ${AFO_ROOT}/firmware/include ${AFO_ROOT}/estimator/include ${AFO_ROOT}/estimator/research/include
-    ${AFO_ROOT}/control/include ${AFO_ROOT}/numeric/include ${AFO_ROOT}/hal/include)
+    ${AFO_ROOT}/estimator/design/include ${AFO_ROOT}/control/include ${AFO_ROOT}/numeric/include ${AFO_ROOT}/hal/include)
   target_compile_options(fuzz_${name} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_${name} PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB)
+  target_link_libraries(fuzz_${name} PRIVATE tomlplusplus::tomlplusplus ZLIB::ZLIB Eigen3::Eigen)
 endforeach()

@@ -90,7 +90,14 @@ int main(int argc, char** argv) {
     const bool averaged = c.scenario.plant.inverter.model == afo::plant::InverterModel::averaged;
     const Figure before = row(c.name + (averaged ? ", CVODE rtol 1e-4 (before)" : ", CVODE rtol 1e-6 (before)"),
                               cvode_as_before(c.scenario), nullptr);
-    row(c.name + ", exact", c.scenario, &before);
+    const Figure exact = row(c.name + ", exact", c.scenario, &before);
+    // Targets of the exact method (docs/performance.md): averaged >= 100x, switching with dead
+    // time >= 20x real time.
+    const double target = averaged ? 100.0 : (c.scenario.plant.inverter.dead_time > 0.0 ? 20.0 : 0.0);
+    if (target > 0.0)
+      std::printf("  target >= %.0fx real time: wall %.1fx %s, CPU %.1fx %s; %.1fx the CVODE path of this run\n", target,
+                  exact.realtime, exact.realtime >= target ? "met" : "NOT met", exact.realtime_cpu,
+                  exact.realtime_cpu >= target ? "met" : "NOT met", exact.realtime_cpu / before.realtime_cpu);
     if (averaged) {
       afo::host::Scenario rk = c.scenario;
       rk.plant.integrator.method = afo::plant::Integrator::rk4;
