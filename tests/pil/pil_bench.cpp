@@ -90,6 +90,18 @@ int main(int argc, char** argv) {
   for (const auto& [id, a] : by_state)
     std::printf("    %-12s %8zu %10.0f %10.0f\n", state_label(id), a.n, a.sum / static_cast<double>(a.n), a.worst);
   std::printf("    %-12s %8zu %10.0f %10.0f   (budget: 2000 per sensorless step)\n", "all", all.n, all.sum / static_cast<double>(all.n), all.worst);
+  // The targets on the heaviest paper scenario (docs/performance.md, section 6), over the running
+  // ISRs: float at most 1000 mean and 1150 worst, Q format at most 2500 mean.
+  if (std::filesystem::path(scenario).filename() == "paper_fig12_reversal_3.toml" && by_state.count(afo::fw::kStateRunning)) {
+    const Acc& run = by_state[afo::fw::kStateRunning];
+    const double mean = run.sum / static_cast<double>(run.n);
+    if (fixed)
+      std::printf("  target (Q format, running): mean %.0f <= 2500 %s; worst %.0f\n", mean, mean <= 2500.0 ? "met" : "NOT met",
+                  run.worst);
+    else
+      std::printf("  target (float, running): mean %.0f <= 1000 %s, worst %.0f <= 1150 %s\n", mean,
+                  mean <= 1000.0 ? "met" : "NOT met", run.worst, run.worst <= 1150.0 ? "met" : "NOT met");
+  }
   std::printf("  ISR stack depth (painted stack, deepest over the run): %u bytes\n", r.stack_used_bytes);
   if (!size_tool.empty()) {
     std::printf("  size (%s):\n", size_tool.c_str());

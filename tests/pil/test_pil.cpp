@@ -180,6 +180,7 @@ TEST_F(Pil, CortexM4IsrDeadlineUsesTheBoardTimer) {
   const ReplayOutputs f = afo::host::read_outputs(free_run);
   ASSERT_EQ(f.outputs.size(), 400u);
   double worst_ratio = 1.0, best_ratio = 0.0;
+  uint32_t most_missed = 0u;
   for (size_t k = 0; k < f.outputs.size(); ++k) {
     const afo::pil::IsrOutput& o = f.outputs[k];
     ASSERT_EQ(o.fault, 0) << k;
@@ -189,9 +190,17 @@ TEST_F(Pil, CortexM4IsrDeadlineUsesTheBoardTimer) {
     const double r = static_cast<double>(o.isr_ticks) / o.cost_ticks;
     worst_ratio = std::min(worst_ratio, r);
     best_ratio = std::max(best_ratio, r);
+    most_missed = std::max(most_missed, o.cost_ticks - o.isr_ticks);
   }
-  std::printf("1 s budget: no trip; firmware / replay measurement %.3f .. %.3f\n", worst_ratio, best_ratio);
-  EXPECT_GT(worst_ratio, 0.8) << "the firmware's clock measures (most of) the ISR";
+  const double per_instruction =
+      (static_cast<double>(f.calibration_loop) - f.calibration_empty) / afo::pil_test::kCalibrationInstructions;
+  const double missed_instructions = most_missed / per_instruction;
+  std::printf("1 s budget: no trip; firmware / replay measurement %.3f .. %.3f; at most %u ticks (%.0f instructions) "
+              "of a call outside the firmware's measurement\n", worst_ratio, best_ratio, most_missed, missed_instructions);
+  // What the firmware's clock does not see is the call and the reads around the step: a fixed
+  // number of instructions whatever the step costs (a ratio would fail for a short ISR).
+  EXPECT_LT(missed_instructions, 80.0) << "the firmware's clock measures the ISR up to its entry and exit";
+  EXPECT_GT(best_ratio, 0.9) << "the firmware's clock measures (most of) a long ISR";
 }
 
 // The firmware in Q24 fixed point (AFO_SCALAR=fixed): integer arithmetic only inside the ISR

@@ -39,18 +39,36 @@ struct ModulatorOutput {
   bool clipped;               // a duty hit 0 or 1
 };
 
+// f(i) = clamp(i / i_band, -1, 1); outside the band the quotient would only be clamped, so it
+// is formed only inside (the same result: the division is monotonic and i_band / i_band = 1),
+// which saves the Q-format divide on nearly every sample.
+template <typename T>
+inline T dead_time_shape(const ModulatorParams<T>& p, T current) {
+  if (current > p.current_band) return T(1.0f);
+  if (current < -p.current_band) return T(-1.0f);
+  return num::div(current, p.current_band);
+}
+
+// The loss amplitude V_dc t_d / T + v_0 [pu], common to the three legs.
+template <typename T>
+inline T dead_time_amplitude(const ModulatorParams<T>& p, T vdc) {
+  return vdc * p.dead_time_fraction + p.device_drop;
+}
+
 template <typename T>
 inline T dead_time_loss(const ModulatorParams<T>& p, T vdc, T current) {
-  const T f = num::clamp(num::div(current, p.current_band), T(-1.0f), T(1.0f));
-  return (vdc * p.dead_time_fraction + p.device_drop) * f;
+  return dead_time_amplitude(p, vdc) * dead_time_shape(p, current);
 }
 
 // The per-phase losses for the phase currents of the current vector i.
 template <typename T>
 inline void dead_time_losses(const ModulatorParams<T>& p, T vdc, const num::Complex<T>& i, T loss[3]) {
-  T i3[3];
-  inverse_clarke(i, i3[0], i3[1], i3[2]);
-  for (int k = 0; k < 3; ++k) loss[k] = dead_time_loss(p, vdc, i3[k]);
+  T i_a, i_b, i_c;
+  inverse_clarke(i, i_a, i_b, i_c);
+  const T amplitude = dead_time_amplitude(p, vdc);
+  loss[0] = amplitude * dead_time_shape(p, i_a);
+  loss[1] = amplitude * dead_time_shape(p, i_b);
+  loss[2] = amplitude * dead_time_shape(p, i_c);
 }
 
 // The loss vector (alpha-beta) for the phase currents of the current vector i: what the
@@ -73,27 +91,31 @@ inline T voltage_limit(const ModulatorParams<T>& p, T vdc) {
 template <typename T>
 inline ModulatorOutput<T> modulate(const ModulatorParams<T>& p, const num::Complex<T>& v_ref,
                                    const num::Complex<T>& i_expected, T vdc) {
-  T v[3];
-  inverse_clarke(v_ref, v[0], v[1], v[2]);
+  T v_a, v_b, v_c;
+  inverse_clarke(v_ref, v_a, v_b, v_c);
   T loss[3] = {T(0.0f), T(0.0f), T(0.0f)};
-  if (p.compensate) dead_time_losses(p, vdc, i_expected, loss);
-  for (int k = 0; k < 3; ++k) v[k] = v[k] + loss[k];
-  const T v_max = num::max_of(v[0], num::max_of(v[1], v[2]));
-  const T v_min = num::min_of(v[0], num::min_of(v[1], v[2]));
+  if (p.compensate) {
+    dead_time_losses(p, vdc, i_expected, loss);
+    v_a = v_a + loss[0];
+    v_b = v_b + loss[1];
+    v_c = v_c + loss[2];
+  }
+  const T v_max = num::max_of(v_a, num::max_of(v_b, v_c));
+  const T v_min = num::min_of(v_a, num::min_of(v_b, v_c));
   const T offset = T(0.5f) * (v_max + v_min);
   const T inv_vdc = num::div(T(1.0f), num::max_of(vdc, T(0.05f)));
   ModulatorOutput<T> out;
-  out.clipped = false;
-  T leg[3];
-  for (int k = 0; k < 3; ++k) {
-    const T d = T(0.5f) + (v[k] - offset) * inv_vdc;
-    out.duty[k] = num::clamp(d, T(0.0f), T(1.0f));
-    if (!(out.duty[k] == d)) out.clipped = true;
-    // Average leg voltage relative to the DC midpoint, minus the loss the hardware will cause.
-    leg[k] = (out.duty[k] - T(0.5f)) * vdc - loss[k];
-  }
-  out.v_applied = clarke(leg[0], leg[1], leg[2]);
+  const T d_a = T(0.5f) + (v_a - offset) * inv_vdc;
+  const T d_b = T(0.5f) + (v_b - offset) * inv_vdc;
+  const T d_c = T(0.5f) + (v_c - offset) * inv_vdc;
+  out.duty[0] = num::clamp(d_a, T(0.0f), T(1.0f));
+  out.duty[1] = num::clamp(d_b, T(0.0f), T(1.0f));
+  out.duty[2] = num::clamp(d_c, T(0.0f), T(1.0f));
+  out.clipped = !(out.duty[0] == d_a && out.duty[1] == d_b && out.duty[2] == d_c);
+  // Average leg voltages relative to the DC midpoint, minus the loss the hardware will cause
+  // (the Clarke transform is linear: the loss vector is subtracted once).
   out.loss = clarke(loss[0], loss[1], loss[2]);
+  out.v_applied = clarke((out.duty[0] - T(0.5f)) * vdc, (out.duty[1] - T(0.5f)) * vdc, (out.duty[2] - T(0.5f)) * vdc) - out.loss;
   return out;
 }
 

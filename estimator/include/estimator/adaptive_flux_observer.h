@@ -139,10 +139,22 @@ inline void apply(const ObserverMatrix<T>& f, const num::Complex<T>& x1, const n
 // kRsDirectionScale = 16 first, so that D (a product of two of them) keeps its resolution in fixed
 // point (about 1e-6 per step unscaled: below Q24's LSB once squared) while the largest product
 // stays inside Q27's range (+-16). In float the scaling is exact.
+// In float the scaling changes no bit (powers of two, and the estimate is scale invariant), so
+// the float build leaves it out.
 enum { kRsDirectionScale = 16 };
 template <typename T>
+struct RsDirectionScale {
+  enum { value = kRsDirectionScale };
+};
+template <>
+struct RsDirectionScale<float> {
+  enum { value = 1 };
+};
+template <typename T>
 inline num::Complex<T> scaled(const num::Complex<T>& z) {
-  return num::Complex<T>(num::times_int(z.re, kRsDirectionScale), num::times_int(z.im, kRsDirectionScale));
+  const int32_t scale = RsDirectionScale<T>::value;
+  if (scale == 1) return z;
+  return num::Complex<T>(num::times_int(z.re, scale), num::times_int(z.im, scale));
 }
 template <typename T>
 inline RsErrorDirections<T> rs_error_directions(const ObserverParams<T>& p, const ObserverMatrix<T>& f,
@@ -158,8 +170,33 @@ inline RsErrorDirections<T> rs_error_directions(const ObserverParams<T>& p, cons
   d.det = a * d22 - f12 * f21;                               // S^2 D
   d.u = num::mul_j(s.lam_hat * (d22 * m.n + f12));           // S u / (omega_b h)
   d.v = d22 * s.i_hat;                                       // S v / (h / L_sigma)
-  d.v_scale = num::times_int(m.rs_to_gamma, kRsDirectionScale);                        // cross(u, D e) / cross(u, v) = cross(d.u, d.det e) / (d.v_scale cross(d.u, d.v))
+  d.v_scale = num::times_int(m.rs_to_gamma, RsDirectionScale<T>::value);                        // cross(u, D e) / cross(u, v) = cross(d.u, d.det e) / (d.v_scale cross(d.u, d.v))
   return d;
+}
+
+// The model part of F alone, A_hat(omega_hat, Rs_hat) per step (eq. (4) without the gain): its
+// a1 and a4 entries are real, so the series' products with them are real times complex.
+template <typename T>
+struct ModelMatrix {
+  T a11;                  // a1 = -(gamma + r_r)
+  num::Complex<T> a12;    // a2 - j n w
+  T a21;                  // a4
+  num::Complex<T> a22;    // a5 + j w
+};
+template <typename T>
+inline ModelMatrix<T> model_matrix(const ObserverModel<T>& m, T w, T rs) {
+  ModelMatrix<T> a;
+  a.a11 = -(rs * m.rs_to_gamma + m.r_r);
+  a.a12 = num::Complex<T>(m.a2, -m.n * w);
+  a.a21 = m.a4;
+  a.a22 = num::Complex<T>(m.a5, w);
+  return a;
+}
+template <typename T>
+inline void apply(const ModelMatrix<T>& a, const num::Complex<T>& x1, const num::Complex<T>& x2,
+                  num::Complex<T>& y1, num::Complex<T>& y2) {
+  y1 = a.a11 * x1 + a.a12 * x2;
+  y2 = a.a21 * x1 + a.a22 * x2;
 }
 
 template <typename T>
@@ -190,13 +227,11 @@ struct ProductLaws {
   }
   void rs_update(const ObserverParams<T>& p, ObserverState<T>& s, const detail::ObserverMatrix<T>& f,
                  const ObserverInputs<T>& in, T speed_change) const {
-    if (in.adapt_rs) {
-      rs_adaptation_step(p.rs, s.rs, s.error, true, in.torque_current, in.stator_frequency,
-                         detail::rs_error_directions(p, f, s, in.stator_frequency), speed_change);
-    } else {
-      rs_adaptation_step(p.rs, s.rs, s.error, false, in.torque_current, in.stator_frequency,
-                         RsErrorDirections<T>(), speed_change);
-    }
+    // rs_adaptation_step with the error directions formed only while the gates are on.
+    T rs_error = T(0.0f);
+    if (rs_adaptation_gate(p.rs, s.rs, in.adapt_rs, in.torque_current, in.stator_frequency, speed_change))
+      rs_error = rs_error_decoupled(p.rs, s.rs, s.error, detail::rs_error_directions(p, f, s, in.stator_frequency));
+    rs_adaptation_apply(p.rs, s.rs, rs_error);
   }
 };
 
@@ -226,13 +261,12 @@ inline void observer_step_with(const Laws& laws, const ObserverParams<T>& p, Obs
   // an Rs update enters the prediction one step later. Rs moves by about 1e-6 of itself per step
   // (its adaptation is several times slower than the speed's), and building the matrix once
   // saves a full gain design per ISR on target.
+  // The model part alone (A_hat) at the same estimates: the series below propagates it exactly for
+  // the held voltage.
+  const detail::ModelMatrix<T> a = detail::model_matrix(m, s.speed.estimate * m.speed_to_step, s.rs.estimate);
   const detail::ObserverMatrix<T> f = laws.matrix(p, s);
   laws.rs_update(p, s, f, in, speed_change);
   const ObserverGain<T> gain = f.gain;
-  // The model part alone (A_hat): the series below propagates it exactly for the held voltage.
-  detail::ObserverMatrix<T> a = f;
-  a.f11 = f.f11 - gain.current_row;
-  a.f21 = f.f21 - gain.flux_row;
 
   // f0 = h (A_hat x + B v + K (i_hat - i)): the correction is held over the step like the
   // voltage. Holding only the measured current while letting i_hat rotate inside the step (the

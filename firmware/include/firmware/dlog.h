@@ -44,7 +44,9 @@ inline hal::DlogRecord make_dlog_record(const DriveParams<T>& p, const DriveStat
   r.channel[kDlogIsq] = num::to_float(s.i_dq.im) * b.current;
   r.channel[kDlogVsd] = num::to_float(s.v_dq.re) * b.voltage;
   r.channel[kDlogVsq] = num::to_float(s.v_dq.im) * b.voltage;
-  r.channel[kDlogPsiHat] = num::to_float(num::sqrt(num::norm2(s.observer.lam_hat))) * b.flux;
+  // The two magnitudes in float (the record is float): in the fixed-point build a Q-format root
+  // costs about 200 instructions, VSQRT one.
+  r.channel[kDlogPsiHat] = num::sqrt(num::to_float(num::norm2(s.observer.lam_hat))) * b.flux;
   r.channel[kDlogRsHat] = num::to_float(s.observer.rs.estimate) * b.impedance;
   r.channel[kDlogVdc] = num::to_float(s.vdc) * b.voltage;
   r.channel[kDlogFault] = static_cast<float>(s.fault);
@@ -57,7 +59,7 @@ inline hal::DlogRecord make_dlog_record(const DriveParams<T>& p, const DriveStat
   r.channel[kDlogFluxRef] = num::to_float(s.flux_ref) * b.flux;
   r.channel[kDlogRsActive] = s.observer.rs.active ? 1.0f : 0.0f;
   r.channel[kDlogEpsN] = num::to_float(s.observer.speed.eps_n);
-  r.channel[kDlogInnovation] = num::to_float(num::sqrt(s.observer.innovation_ratio_sq));
+  r.channel[kDlogInnovation] = num::sqrt(num::to_float(s.observer.innovation_ratio_sq));
   return r;
 }
 

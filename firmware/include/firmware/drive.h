@@ -64,7 +64,11 @@ struct DriveState {
   num::Complex<T> v_pending;     // voltage the inverter applies over the coming period [pu, alpha-beta]
   num::Complex<T> loss_pending;  // the dead-time loss the modulator assumed in v_pending [pu, alpha-beta]
   T vdc;                         // [pu]
-  T v_mag;                       // |v_dq| last command [pu]
+  T v_mag_sq;                    // |v_dq|^2 of the last command [pu^2]
+  // Cache (derived data): the torque-current limit sqrt(I_max^2 - i_d^2) for i_d* = iq_current_max_id.
+  T iq_current_max;
+  T iq_current_max_id;
+  bool iq_current_max_valid;
   T speed_ref;                   // [pu]
   bool clipped;
   ctl::CurrentControllerState<T> current;
@@ -101,7 +105,8 @@ struct DriveState {
   DriveState()
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
         theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
-        torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag(T(0.0f)), speed_ref(T(0.0f)), clipped(false),
+        torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag_sq(T(0.0f)), iq_current_max(T(0.0f)),
+        iq_current_max_id(T(0.0f)), iq_current_max_valid(false), speed_ref(T(0.0f)), clipped(false),
         stall_last_speed(T(0.0f)), stall_accel(T(0.0f)), stall_count(0), current_sum_count(0), fault_channel(-1),
         rs_clamp_count(0), isr_ticks(0u), isr_ticks_max(0u), overrun_ticks(0u), snapshot_head(0), snapshot_count(0) {
     for (int k = 0; k < 3; ++k) {
@@ -206,10 +211,22 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // the inverter can give (control/voltage_limit.h).
   const T v_max = ctl::voltage_limit(p.modulator, s.vdc);
   const ctl::VoltageLimits<T> vl = ctl::voltage_limits(p.voltage_limit, s.voltage_limit, s.omega_e, v_max);
-  s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, s.v_mag, v_max, vl.flux_floor);
+  // |v| of the last command for the flux trim. The trim (<= 0) can only move while it is below zero
+  // or the voltage is beyond the margin; otherwise it stays at zero for any |v| inside the margin,
+  // so the root (a Q-format one costs about 200 instructions) is taken only then.
+  const T v_margin = p.flux_ref.voltage_margin * v_max;
+  const T v_mag = s.flux_ref_state.trim < zero || !(s.v_mag_sq < v_margin * v_margin) ? num::sqrt(s.v_mag_sq) : zero;
+  s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, v_mag, v_max, vl.flux_floor);
   T id_ref = num::div(s.flux_ref, p.flux_model.lm_pu);
   id_ref = num::min_of(id_ref, p.max_current);
-  const T iq_current_max = num::sqrt(num::max_of(p.max_current * p.max_current - id_ref * id_ref, zero));
+  // The torque current the current limit leaves, sqrt(I_max^2 - i_d*^2): i_d* changes only with
+  // the flux reference (field weakening), so the root is cached with the i_d* it belongs to.
+  if (!s.iq_current_max_valid || !(s.iq_current_max_id == id_ref)) {
+    s.iq_current_max = num::sqrt(num::max_of(p.max_current * p.max_current - id_ref * id_ref, zero));
+    s.iq_current_max_id = id_ref;
+    s.iq_current_max_valid = true;
+  }
+  const T iq_current_max = s.iq_current_max;
   T iq_motoring = iq_current_max, iq_generating = iq_current_max;
   ctl::voltage_limited_iq(p.voltage_limit, vl, id_ref, iq_current_max, iq_motoring, iq_generating);
   // Positive i_q motors at positive stator frequency.
@@ -244,7 +261,7 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
 
   bool saturated = false;
   s.v_dq = ctl::current_control(p.current, s.current, s.i_ref, s.i_dq, s.omega_e, lam, v_max, saturated);
-  s.v_mag = num::sqrt(num::norm2(s.v_dq));
+  s.v_mag_sq = num::norm2(s.v_dq);
 
   // The voltage computed now is applied over [k+1, k+2]: rotate it to that interval's middle.
   // |advance| stays below 0.1 rad on the paper's motor at 10 kHz (overspeed limit plus slip);

@@ -9,6 +9,7 @@
 //    max_speed, the current references (current mode) to its max_current. A command beyond the
 //    limit is limited, not a fault (scenarios/fault_speed_command_beyond_limit.toml).
 #include "firmware/drive_command.h"
+#include "firmware/drive_config.h"
 #include "firmware/protection/trip.h"
 #include "numeric/scalar.h"
 
@@ -23,15 +24,20 @@ namespace protection {
 template <typename T>
 inline DriveCommand checked_command(const DriveParams<T>& p, DriveState<T>& s, const DriveCommand& in) {
   DriveCommand c = in;
-  if (!(num::is_finite(c.speed_ref) && num::is_finite(c.id_ref) && num::is_finite(c.iq_ref))) {
+  // All three finite in one test: x * 0 is (+-)0 for a finite x and NaN for a NaN or an infinity,
+  // and a sum with a NaN is NaN (no fast-math).
+  if (!(c.speed_ref * 0.0f + c.id_ref * 0.0f + c.iq_ref * 0.0f == 0.0f)) {
     trip(s, kFaultInvalidCommand);
     c.speed_ref = 0.0f;
     c.id_ref = 0.0f;
     c.iq_ref = 0.0f;
   }
   c.speed_ref = num::clamp(c.speed_ref, -p.speed_ref_max, p.speed_ref_max);
-  c.id_ref = num::clamp(c.id_ref, -p.current_ref_max, p.current_ref_max);
-  c.iq_ref = num::clamp(c.iq_ref, -p.current_ref_max, p.current_ref_max);
+  // The current references are read in current mode only (drive.h, control_step).
+  if (p.mode == kModeCurrent) {
+    c.id_ref = num::clamp(c.id_ref, -p.current_ref_max, p.current_ref_max);
+    c.iq_ref = num::clamp(c.iq_ref, -p.current_ref_max, p.current_ref_max);
+  }
   return c;
 }
 

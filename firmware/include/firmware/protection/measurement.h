@@ -44,11 +44,10 @@ inline void track_codes(DriveState<T>& s, const hal::AdcFrame& adc) {
 // The current-sum rule: a channel offset, gain error or frozen code leaves a residual; a leaky
 // count rides over the zero crossings of a periodic residual (gain error). If exactly one
 // channel's code has not changed during the whole count, that channel is stuck.
+// largest: max |i_k| of this sample.
 template <typename T>
-inline void current_sum_check(const DriveParams<T>& p, DriveState<T>& s) {
+inline void current_sum_check(const DriveParams<T>& p, DriveState<T>& s, T largest) {
   const T sum = s.i_phase[0] + s.i_phase[1] + s.i_phase[2];
-  T largest = T(0.0f);
-  for (int k = 0; k < 3; ++k) largest = num::max_of(largest, num::abs(s.i_phase[k]));
   const T limit = p.current_sum_max + p.current_sum_rel * largest;
   if (num::abs(sum) > limit) ++s.current_sum_count;
   else if (s.current_sum_count > 0) --s.current_sum_count;
@@ -74,11 +73,13 @@ template <typename T>
 inline void measurement_check(const DriveParams<T>& p, DriveState<T>& s, const hal::AdcFrame& adc, bool gates_on) {
   if (adc.fault_inputs & 1u) trip(s, kFaultHardwareTrip);
   if (!s.calibrated) return;
-  for (int k = 0; k < 3; ++k)
-    if (at_rail(static_cast<int32_t>(adc.current[k]), p.adc_max)) trip(s, kFaultAdcRail);
-  for (int k = 0; k < 3; ++k)
-    if (num::abs(s.i_phase[k]) > p.overcurrent) trip(s, kFaultOvercurrent);
-  if (gates_on && p.current_sum_steps > 0) current_sum_check(p, s);
+  if (at_rail(static_cast<int32_t>(adc.current[0]), p.adc_max) || at_rail(static_cast<int32_t>(adc.current[1]), p.adc_max) ||
+      at_rail(static_cast<int32_t>(adc.current[2]), p.adc_max))
+    trip(s, kFaultAdcRail);
+  // One code for every phase: the largest magnitude decides (shared with the sum rule).
+  const T largest = num::max_of(num::abs(s.i_phase[0]), num::max_of(num::abs(s.i_phase[1]), num::abs(s.i_phase[2])));
+  if (largest > p.overcurrent) trip(s, kFaultOvercurrent);
+  if (gates_on && p.current_sum_steps > 0) current_sum_check(p, s, largest);
 }
 
 }  // namespace protection
