@@ -96,7 +96,14 @@ std::string fingerprint(const afo::host::Scenario& s) {
   for (const auto& l : mech.load)
     o.s << "load kind=" << static_cast<int>(l.kind) << " torque=" << l.torque << " t_start=" << l.t_start
         << " t_end=" << l.t_end << " coefficient=" << l.coefficient << " speed_band=" << l.speed_band << "\n";
+  o.f("friction_speed_band", mech.friction_speed_band);
   o.f("sine.voltage_ll_rms", p.sine_supply.voltage_ll_rms).f("sine.frequency", p.sine_supply.frequency);
+  o.f("sine.direct_on_line", p.sine_supply.direct_on_line).f("sine.start", p.sine_supply.start);
+  const auto& wt = p.temperature;
+  o.f("temperature.initial_given", wt.initial_given).f("temperature.initial", wt.initial_temperature);
+  for (double v : wt.profile_time) o.f("temperature.time", v);
+  for (double v : wt.profile_stator) o.f("temperature.stator", v);
+  for (double v : wt.profile_rotor) o.f("temperature.rotor", v);
   const auto& in = p.integrator;
   o.f("energy_ledger", in.energy_ledger).f("method", static_cast<int>(in.method)).f("rtol", in.rtol);
   o.f("atol_current", in.atol_current).f("atol_flux", in.atol_flux).f("atol_speed", in.atol_speed);

@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   for (const auto& [id, a] : by_state)
     std::printf("    %-12s %8zu %10.0f %10.0f\n", state_label(id), a.n, a.sum / static_cast<double>(a.n), a.worst);
   std::printf("    %-12s %8zu %10.0f %10.0f   (budget: 2000 per sensorless step)\n", "all", all.n, all.sum / static_cast<double>(all.n), all.worst);
-  // The targets on the heaviest paper scenario (docs/performance.md, section 5), over the running
+  // The targets on the heaviest paper scenario (docs/performance.md, section 6), over the running
   // ISRs: float at most 1000 mean and 1150 worst, Q format at most 2500 mean.
   if (std::filesystem::path(scenario).filename() == "paper_fig12_reversal_3.toml" && by_state.count(afo::fw::kStateRunning)) {
     const Acc& run = by_state[afo::fw::kStateRunning];
