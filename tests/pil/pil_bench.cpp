@@ -1,5 +1,7 @@
 // afo-pil-bench: the ISR's cost on the Cortex-M4F under QEMU over a recorded closed-loop run.
-//   afo-pil-bench [--fixed] [SCENARIO.toml [SECONDS]]
+//   afo-pil-bench [--fixed] [--elf IMAGE.elf] [SCENARIO.toml [SECONDS]]
+//     (--elf: another build of the replay image, e.g. with other compiler flags, instead of the
+//      one this build made)
 //     (defaults: scenarios/paper_fig12_reversal_3.toml, the heaviest ISR: switching inverter with
 //      dead-time compensation, Rs adaptation on from 0.5 s, reversals through zero; its duration)
 // Prints instructions per ISR call (worst and mean, overall and per drive state), the timer
@@ -38,7 +40,13 @@ int main(int argc, char** argv) {
     --argc;
     ++argv;
   }
-  const std::string elf = fixed ? AFO_PIL_M4_FIXED_ELF : AFO_PIL_M4_ELF, qemu = AFO_QEMU_ARM, size_tool = AFO_ARM_SIZE_TOOL;
+  std::string elf = fixed ? AFO_PIL_M4_FIXED_ELF : AFO_PIL_M4_ELF;
+  if (argc > 2 && std::string(argv[1]) == "--elf") {
+    elf = argv[2];
+    argc -= 2;
+    argv += 2;
+  }
+  const std::string qemu = AFO_QEMU_ARM, size_tool = AFO_ARM_SIZE_TOOL;
   if (elf.empty() || qemu.empty() || !std::filesystem::exists(elf)) {
     std::printf("afo-pil-bench: skipped (needs arm-none-eabi-g++ and qemu-system-arm; image: '%s')\n", elf.c_str());
     return 0;
@@ -82,6 +90,18 @@ int main(int argc, char** argv) {
   for (const auto& [id, a] : by_state)
     std::printf("    %-12s %8zu %10.0f %10.0f\n", state_label(id), a.n, a.sum / static_cast<double>(a.n), a.worst);
   std::printf("    %-12s %8zu %10.0f %10.0f   (budget: 2000 per sensorless step)\n", "all", all.n, all.sum / static_cast<double>(all.n), all.worst);
+  // The targets on the heaviest paper scenario (docs/performance.md, section 6), over the running
+  // ISRs: float at most 1000 mean and 1150 worst, Q format at most 2500 mean.
+  if (std::filesystem::path(scenario).filename() == "paper_fig12_reversal_3.toml" && by_state.count(afo::fw::kStateRunning)) {
+    const Acc& run = by_state[afo::fw::kStateRunning];
+    const double mean = run.sum / static_cast<double>(run.n);
+    if (fixed)
+      std::printf("  target (Q format, running): mean %.0f <= 2500 %s; worst %.0f\n", mean, mean <= 2500.0 ? "met" : "NOT met",
+                  run.worst);
+    else
+      std::printf("  target (float, running): mean %.0f <= 1000 %s, worst %.0f <= 1150 %s\n", mean,
+                  mean <= 1000.0 ? "met" : "NOT met", run.worst, run.worst <= 1150.0 ? "met" : "NOT met");
+  }
   std::printf("  ISR stack depth (painted stack, deepest over the run): %u bytes\n", r.stack_used_bytes);
   if (!size_tool.empty()) {
     std::printf("  size (%s):\n", size_tool.c_str());
