@@ -45,8 +45,7 @@ P = "firmware/include/firmware/protection/"
 # (id, fault code or "-", what is removed, file, text, replacement, ctest selection, targets)
 MUTATIONS = [
     ("overcurrent", 1, "overcurrent rule", P + "measurement.h",
-     "    if (num::abs(s.i_phase[k]) > p.overcurrent) trip(s, kFaultOvercurrent);\n",
-     "    (void)k;\n", FAULT_TESTS, FAULT_TARGETS),
+     "  if (largest > p.overcurrent) trip(s, kFaultOvercurrent);\n", "", FAULT_TESTS, FAULT_TARGETS),
     ("hardware_trip", 2, "fault line (fault_inputs bit 0)", P + "measurement.h",
      "  if (adc.fault_inputs & 1u) trip(s, kFaultHardwareTrip);\n", "", FAULT_TESTS, FAULT_TARGETS),
     ("overvoltage", 3, "DC-link overvoltage", P + "dc_link.h",
@@ -57,13 +56,20 @@ MUTATIONS = [
     ("overspeed", 5, "overspeed", P + "overspeed.h",
      "  if (!(num::abs(s.omega_r) > p.overspeed)) return false;\n", "  (void)p;\n  return false;\n", FAULT_TESTS, FAULT_TARGETS),
     ("adc_rail", 6, "ADC rail", P + "measurement.h",
-     "    if (at_rail(static_cast<int32_t>(adc.current[k]), p.adc_max)) trip(s, kFaultAdcRail);\n",
-     "    (void)k;\n", FAULT_TESTS, FAULT_TARGETS),
+     "    trip(s, kFaultAdcRail);\n", "    (void)0;\n", FAULT_TESTS, FAULT_TARGETS),
     ("adc_rail_after_overcurrent", 6, "rail checked after overcurrent (the old order)", P + "measurement.h",
-     "  for (int k = 0; k < 3; ++k)\n    if (at_rail(static_cast<int32_t>(adc.current[k]), p.adc_max)) trip(s, kFaultAdcRail);\n"
-     "  for (int k = 0; k < 3; ++k)\n    if (num::abs(s.i_phase[k]) > p.overcurrent) trip(s, kFaultOvercurrent);\n",
-     "  for (int k = 0; k < 3; ++k)\n    if (num::abs(s.i_phase[k]) > p.overcurrent) trip(s, kFaultOvercurrent);\n"
-     "  for (int k = 0; k < 3; ++k)\n    if (at_rail(static_cast<int32_t>(adc.current[k]), p.adc_max)) trip(s, kFaultAdcRail);\n",
+     "  if (at_rail(static_cast<int32_t>(adc.current[0]), p.adc_max) || at_rail(static_cast<int32_t>(adc.current[1]), p.adc_max) ||\n"
+     "      at_rail(static_cast<int32_t>(adc.current[2]), p.adc_max))\n"
+     "    trip(s, kFaultAdcRail);\n"
+     "  // One code for every phase: the largest magnitude decides (shared with the sum rule).\n"
+     "  const T largest = num::max_of(num::abs(s.i_phase[0]), num::max_of(num::abs(s.i_phase[1]), num::abs(s.i_phase[2])));\n"
+     "  if (largest > p.overcurrent) trip(s, kFaultOvercurrent);\n",
+     "  // One code for every phase: the largest magnitude decides (shared with the sum rule).\n"
+     "  const T largest = num::max_of(num::abs(s.i_phase[0]), num::max_of(num::abs(s.i_phase[1]), num::abs(s.i_phase[2])));\n"
+     "  if (largest > p.overcurrent) trip(s, kFaultOvercurrent);\n"
+     "  if (at_rail(static_cast<int32_t>(adc.current[0]), p.adc_max) || at_rail(static_cast<int32_t>(adc.current[1]), p.adc_max) ||\n"
+     "      at_rail(static_cast<int32_t>(adc.current[2]), p.adc_max))\n"
+     "    trip(s, kFaultAdcRail);\n",
      FAULT_TESTS, FAULT_TARGETS),
     ("estimator_non_finite", 7, "estimator guard: non-finite state", "estimator/include/estimator/adaptive_flux_observer.h",
      "  if (!num::is_finite(sum)) {\n", "  (void)sum;\n  if (false) {\n", FAULT_TESTS, FAULT_TARGETS),
@@ -116,9 +122,10 @@ MUTATIONS = [
      "  const T ff_q = omega_e * (p.x_sigma * i_ref.re + p.lm_over_lr * lam_r);\n",
      "  const T ff_q = omega_e * (p.x_sigma * i_ref.re) + T(0.0f) * lam_r;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
     ("deadtime_compensation_off", "-", "modulator: dead-time compensation never applied", "control/include/control/modulator.h",
-     "  if (p.compensate) dead_time_losses(p, vdc, i_expected, loss);\n", "  (void)p;\n  (void)vdc;\n  (void)i_expected;\n", FOCUSED_TESTS, FOCUSED_TARGETS),
+     "  if (p.compensate) {\n", "  if (false) {\n", FOCUSED_TESTS, FOCUSED_TARGETS),
     ("deadtime_compensation_sign", "-", "modulator: dead-time compensation with the wrong sign", "control/include/control/modulator.h",
-     "  for (int k = 0; k < 3; ++k) v[k] = v[k] + loss[k];\n", "  for (int k = 0; k < 3; ++k) v[k] = v[k] - loss[k];\n",
+     "    v_a = v_a + loss[0];\n    v_b = v_b + loss[1];\n    v_c = v_c + loss[2];\n",
+     "    v_a = v_a - loss[0];\n    v_b = v_b - loss[1];\n    v_c = v_c - loss[2];\n",
      FOCUSED_TESTS, FOCUSED_TARGETS),
 ]
 
