@@ -23,3 +23,11 @@ target_link_libraries(afo_sweep PUBLIC Threads::Threads)
 add_executable(afodrive-sweep sweep/afodrive_sweep.cpp)
 target_link_libraries(afodrive-sweep PRIVATE afo_sweep CLI11::CLI11 afo_warnings)
 target_compile_definitions(afodrive-sweep PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# afodrive-zoo (the standard scenario set on every motor of a folder); afo_zoo is the reusable
+# part (tests/zoo).
+add_library(afo_zoo STATIC zoo/zoo.cpp)
+target_include_directories(afo_zoo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/zoo)
+target_link_libraries(afo_zoo PUBLIC afo_hal_host PRIVATE afo_warnings)
+add_executable(afodrive-zoo zoo/afodrive_zoo.cpp)
+target_link_libraries(afodrive-zoo PRIVATE afo_zoo CLI11::CLI11 Threads::Threads afo_warnings)

@@ -51,13 +51,27 @@ std::string scenario_with_edited_motor(const std::string& stem, const std::strin
 }
 }  // namespace
 
+// What the fixed-point build does with a file: load it, and refuse it if its coefficients do not
+// fit (the float build runs it).
+afo::host::Scenario load_for_fixed_point(const std::string& path) {
+  afo::host::Scenario s = afo::host::load_scenario(path);
+  if (s.fixed_point_error) throw *s.fixed_point_error;
+  return s;
+}
+
 class BadScenario : public testing::TestWithParam<Bad> {};
 
 TEST_P(BadScenario, NamesFileLineAndKey) {
   const Bad& b = GetParam();
   auto path = afo::test::write_scenario(std::string("bad_") + b.name, "sensored", 1.0, b.body);
+  const bool fixed_point_range = std::string(b.name).rfind("q24_", 0) == 0;
+  // A fixed-point range never refuses the float build.
+  if (fixed_point_range) {
+    EXPECT_NO_THROW(afo::host::load_scenario(path)) << b.name;
+  }
   try {
-    afo::host::load_scenario(path);
+    if (fixed_point_range) load_for_fixed_point(path);
+    else afo::host::load_scenario(path);
     FAIL() << "accepted " << b.name;
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.file(), path) << e.what();
@@ -82,54 +96,48 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"gain_design", "[estimator]\ngain_design = \"magic\"\n", "estimator.gain_design", "gain_design ="},
         Bad{"isr_time_beyond_period", "[timing]\nisr_time = 1.5e-4\n", "timing.isr_time", "isr_time ="},
         Bad{"unknown_clock", "[timing]\nclock = \"sundial\"\n", "timing.clock", "clock ="},
-        // Configurations the Q24 fixed-point firmware cannot hold (hal_host/fixed_point_check.h):
-        // max_current = 12.5 x the current ADC's full scale, squared by the current limit: 156 pu^2
-        Bad{"q24_current_limit_squared", "[sensors]\ncurrent_full_scale = 0.2\n", "sensors.current_full_scale",
+        // Sensors that cannot measure the motor (paper motor: overcurrent trip 3.5 A, link 537 V,
+        // its maximum 751.8 V):
+        Bad{"current_full_scale_below_trip", "[sensors]\ncurrent_full_scale = 3.4\n", "sensors.current_full_scale",
             "current_full_scale ="},
+        Bad{"vdc_full_scale_below_link_max", "[sensors]\nvdc_full_scale = 740.0\n", "sensors.vdc_full_scale",
+            "vdc_full_scale ="},
+        Bad{"vdc_above_default_full_scale_over_1p4", "[inverter]\nvdc = 600.0\n", "inverter.vdc", "vdc ="},
+        // Configurations the Q24 fixed-point firmware cannot hold (hal_host/fixed_point_check.h):
         // the current PI gain a_c L_sigma I_b / V_b with a 1 kA current sensor: about 1000 pu
         Bad{"q24_current_gain", "[sensors]\ncurrent_full_scale = 1000.0\n", "sensors.current_full_scale",
             "current_full_scale ="},
         // encoder speed p_p / (omega_b h) = 159 at 25 kHz (the scenarios run sensored)
         Bad{"q24_encoder_speed_gain", "[inverter]\npwm_frequency = 25000.0\n", "inverter.pwm_frequency",
-            "pwm_frequency ="},
-        // rated flux 4.2 pu of a 110 V DC-link ADC: the estimator's flux limit squared is 159 pu^2
-        Bad{"q24_flux_limit", "[inverter]\nvdc = 100.0\n[sensors]\nvdc_full_scale = 110.0\n", "sensors.vdc_full_scale",
-            "vdc_full_scale ="},
-        // an Rs-adaptation acceleration gate of 1e-3 rad/s^2 is 6e-10 pu per step: 0 in Q24
-        Bad{"q24_rs_gate_underflow", "[estimator]\nrs_max_accel = 0.001\n", "estimator.rs_max_accel",
-            "rs_max_accel ="}),
+            "pwm_frequency ="}),
     [](const testing::TestParamInfo<Bad>& i) { return std::string(i.param.name); });
 
 TEST(BadScenario, FixedPointRejectionSaysWhat) {
-  auto path = afo::test::write_scenario("q24_reason", "sensored", 1.0, "[sensors]\ncurrent_full_scale = 0.2\n");
+  // An Rs-adaptation acceleration gate of 1e-3 rad/s^2 is 6e-10 pu per step: 0 in the estimator
+  // group's Q. Sensorless, the fixed-point build is refused, the float build runs it.
+  const char* gate = "[estimator]\nrs_max_accel = 0.001\n";
+  auto path = afo::test::write_scenario("q_rs_gate", "sensorless", 1.0, gate);
+  EXPECT_NO_THROW(afo::host::load_scenario(path));
   try {
-    afo::host::load_scenario(path);
+    load_for_fixed_point(path);
     FAIL();
   } catch (const ConfigError& e) {
     const std::string why = e.reason();
-    EXPECT_NE(why.find("square of the current limit"), std::string::npos) << why;
-    EXPECT_NE(why.find("156.2"), std::string::npos) << why;
-    EXPECT_NE(why.find("Q24: |x| < 128"), std::string::npos) << why;
-    EXPECT_NE(why.find("operating_limits.max_current (motor file)"), std::string::npos) << why;
+    EXPECT_EQ(e.key(), "estimator.rs_max_accel") << e.what();
+    EXPECT_EQ(e.line(), line_of(path, "rs_max_accel =")) << e.what();
+    EXPECT_NE(why.find("Rs adaptation speed-change gate"), std::string::npos) << why;
+    EXPECT_NE(why.find("estimator group"), std::string::npos) << why;
+    EXPECT_NE(why.find("becomes 0"), std::string::npos) << why;
   }
-  // The boundaries. A small current full scale first breaks the estimator group (Q27, +-16): the
-  // observer's n is 0.853 pu at 5 A and grows as 1/I_b, so 0.27 A (n = 15.8) fits and 0.26 A
-  // (16.4) does not, before the control group's current-limit square (11 x the full scale) binds.
-  EXPECT_NO_THROW(afo::host::load_scenario(
-      afo::test::write_scenario("q24_current_ok", "sensored", 1.0, "[sensors]\ncurrent_full_scale = 0.27\n")));
-  try {
-    afo::host::load_scenario(
-        afo::test::write_scenario("q27_observer_n", "sensored", 1.0, "[sensors]\ncurrent_full_scale = 0.26\n"));
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(e.reason().find("observer n"), std::string::npos) << e.reason();
-    EXPECT_NE(e.reason().find("estimator group, Q27: |x| < 16"), std::string::npos) << e.reason();
-  }
+  // The same file sensored or V/f: the estimate is not used (V/f: no observer at all), so the
+  // estimator group's range does not refuse the fixed-point build.
+  EXPECT_NO_THROW(load_for_fixed_point(afo::test::write_scenario("q_rs_gate_sensored", "sensored", 1.0, gate)));
+  EXPECT_NO_THROW(load_for_fixed_point(afo::test::write_scenario("q_rs_gate_vf", "vf", 1.0, gate)));
   // 20 kHz sensored (encoder coefficient 127.3) fits.
-  EXPECT_NO_THROW(afo::host::load_scenario(
+  EXPECT_NO_THROW(load_for_fixed_point(
       afo::test::write_scenario("q24_encoder_ok", "sensored", 1.0, "[inverter]\npwm_frequency = 20000.0\n")));
   // Sensorless, the encoder's coefficient is not used: 25 kHz is fine.
-  EXPECT_NO_THROW(afo::host::load_scenario(
+  EXPECT_NO_THROW(load_for_fixed_point(
       afo::test::write_scenario("q24_sensorless_25k", "sensorless", 1.0, "[inverter]\npwm_frequency = 25000.0\n")));
 }
 
@@ -137,7 +145,7 @@ TEST(BadScenario, FixedPointRejectionNamesTheMotorFileKey) {
   std::string motor;
   const std::string path = scenario_with_edited_motor("fast", "max_speed = 300.0", "max_speed = 20000.0", motor);
   try {
-    afo::host::load_scenario(path);
+    load_for_fixed_point(path);
     FAIL();
   } catch (const ConfigError& e) {
     // 1.5 x 20000 rad/s x 2 pole pairs / (2 pi 50 Hz) = 191 pu: the estimator's speed clamp

@@ -22,6 +22,30 @@ inline float torque_constant(const MotorConfig& m) {
   return 1.5f * static_cast<float>(m.pole_pairs) * m.lm / m.lr * m.rated_flux;
 }
 inline float rotor_time_constant(const MotorConfig& m) { return m.lr / m.rr; }
+// n = Lm / (Lr L_sigma) [1/H] (docs/equations.md section 1): the observer's speed sensitivity.
+inline float observer_n(const MotorConfig& m) { return m.lm / (m.lr * (m.ls - m.lm * m.lm / m.lr)); }
+// The speed-adaptation loop gain Kp n [1/s] (docs/equations.md 8.8): eps_n = eps / |lam_hat|^2
+// responds to a speed error as n dw / (s + R_sigma / L_sigma) (eq. (21) with the flux divided
+// out), so Kp n sets the adaptation's crossover for every motor. 870 1/s: the gains validated on
+// the paper's motor (Kp = 300 at n = 2.900 1/H), held for every motor.
+const float kSpeedAdaptationLoopGain = 870.1f;
+// Ki / Kp [1/s]: the PI zero of the speed adaptation, a decade below its crossover.
+const float kSpeedAdaptationZero = 100.0f;
+// The Rs adaptation is kept 20 x slower than the speed adaptation's PI zero (docs/equations.md
+// section 11: speed and Rs separate only if Rs is much slower): 5 1/s.
+const float kRsAdaptationSlowdown = 20.0f;
+// Quasi-steady operation: the dynamic torque J |d omega/dt| below this fraction of the rated
+// torque (0.93 %: 20 rad/s^2 on the paper motor, where the Rs gate was validated).
+const float kQuasiSteadyTorqueFraction = 0.00933f;
+inline float quasi_steady_accel(const MotorConfig& m) {
+  return kQuasiSteadyTorqueFraction * m.rated_torque / m.inertia;
+}
+// Overcurrent trip [A peak]: 1.4 x the current limit. The current ADC must read it (the
+// scenario reader rejects a smaller full scale).
+inline float overcurrent_trip(float max_current) { return 1.4f * max_current; }
+// The DC link's maximum [V]: the overvoltage trip level, 1.4 x nominal (a regenerating drive
+// without a chopper rises to it). The DC-link ADC must read it.
+inline float dc_link_max(float vdc_nominal) { return 1.4f * vdc_nominal; }
 }  // namespace default_rules
 
 inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardConfig& board) {
@@ -65,16 +89,18 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   EstimatorDesign& est = c.estimator;
   est.pole_factor = 1.0f;
   est.slip_margin = 1.2f;
-  est.speed_kp = 300.0f;
-  est.speed_ki = 30000.0f;
+  // Speed adaptation (docs/equations.md 8.8): the loop gain Kp n and the PI zero Ki / Kp held.
+  const float n = default_rules::observer_n(m);
+  est.speed_kp = default_rules::kSpeedAdaptationLoopGain / n;
+  est.speed_ki = est.speed_kp * default_rules::kSpeedAdaptationZero;
   est.rs_kp = 0.0f;
-  est.rs_ki = 5.0f;  // [1/s]: Rs time constant 0.2 s, several times slower than speed
+  est.rs_ki = default_rules::kSpeedAdaptationZero / default_rules::kRsAdaptationSlowdown;  // [1/s]
   est.rs_min_rel = 0.5f;
   est.rs_max_rel = 2.0f;
   est.rs_enable_torque_current = 0.1f * m.rated_torque / default_rules::torque_constant(m);
   est.rs_enable_stator_frequency = 1.0f;
   est.rs_initial_rel = 1.0f;
-  est.rs_max_accel = 20.0f;
+  est.rs_max_accel = default_rules::quasi_steady_accel(m);
   est.min_flux_rel = 0.2f;
   est.max_flux_rel = 3.0f;
   est.divergence_ratio = 0.5f;
@@ -82,12 +108,12 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
 
   // Protection (docs/reliability.md).
   ProtectionConfig& pr = c.protection;
-  pr.overcurrent = 1.4f * m.max_current;
-  pr.vdc_max = num::min_of(0.95f * board.vdc_full_scale, 1.4f * board.vdc_nominal);
+  pr.overcurrent = default_rules::overcurrent_trip(m.max_current);
+  pr.vdc_max = num::min_of(0.95f * board.vdc_full_scale, default_rules::dc_link_max(board.vdc_nominal));
   pr.vdc_min = 0.5f * board.vdc_nominal;
   pr.overspeed = 1.2f * m.max_speed;
   pr.stall_speed_error = 0.05f * m.max_speed;
-  pr.stall_min_accel = 20.0f;
+  pr.stall_min_accel = default_rules::quasi_steady_accel(m);
   pr.stall_time = 0.5f;
   // Open phase: 0.4 x the rated magnetising current on a phase's reference, 3 ms.
   pr.open_phase_current = 0.4f * default_rules::rated_magnetising_current(m);

@@ -65,8 +65,17 @@ std::vector<FixedPointIssue> fixed_point_quantities(const afo::fw::DriveConfig& 
   const auto add = [&](const std::string& quantity, double v, std::vector<ConfigKey> keys) {
     add_q(24, quantity, v, std::move(keys));
   };
+  // Only what the configured mode runs is checked: V/f runs no observer and no controllers, and
+  // the sensored and current modes use the encoder, not the estimate (their observer runs
+  // alongside for the trace; a coefficient of it that does not fit is not a reason to refuse
+  // them). A float build is never checked (load_scenario keeps the result for a fixed-point run).
+  const bool closed_loop = c.mode != afo::fw::kModeVoltsPerHertz;
+  const bool estimator_used = c.mode == afo::fw::kModeSensorless;
   const auto add_est = [&](const std::string& quantity, double v, std::vector<ConfigKey> keys) {
-    add_q(afo::fw::kEstimatorQ, quantity, v, std::move(keys));
+    if (estimator_used) add_q(afo::fw::kEstimatorQ, quantity, v, std::move(keys));
+  };
+  const auto add_cl = [&](const std::string& quantity, double v, std::vector<ConfigKey> keys) {
+    if (closed_loop) add_q(24, quantity, v, std::move(keys));
   };
   // The keys that set the per-unit bases and the step (firmware/per_unit.h).
   const ConfigKey i_fs = S("sensors", "current_full_scale"), v_fs = S("sensors", "vdc_full_scale");
@@ -89,7 +98,7 @@ std::vector<FixedPointIssue> fixed_point_quantities(const afo::fw::DriveConfig& 
   add("square of the current limit (control_step: sqrt(max_current^2 - i_d^2), pu^2)",
       static_cast<double>(p.max_current) * p.max_current, {i_fs, i_max});
   add("overcurrent threshold (pu)", p.overcurrent, {i_fs, i_max});
-  add("torque limit (control.torque_limit / T_b, pu)", p.torque_limit, {S("control", "torque_limit"), i_fs, M("nameplate", "torque")});
+  add_cl("torque limit (control.torque_limit / T_b, pu)", p.torque_limit, {S("control", "torque_limit"), i_fs, M("nameplate", "torque")});
   add("rated flux (rated_flux / psi_b, pu)", p.flux_ref.rated_flux, {v_fs, flux});
   add_est("square of the estimator's flux limit ((max_flux_rel x rated flux)^2, pu^2)", p.observer.max_flux_sq, {v_fs, flux});
   add_est("estimator speed clamp (1.5 x max_speed, pu electrical)", p.observer.speed.max_speed, {w_max, f_rated, pp});
@@ -105,26 +114,26 @@ std::vector<FixedPointIssue> fixed_point_quantities(const afo::fw::DriveConfig& 
 
   // Current and speed loops, flux model, field weakening, voltage limit, modulator.
   const ConfigKey bw_c = S("control", "current_bandwidth"), bw_s = S("control", "speed_bandwidth");
-  add("current PI kp (pu)", p.current.pi.kp, {bw_c, i_fs, ls});
-  add("current PI ki h (pu)", p.current.pi.ki_step, {bw_c, pwm, rs});
-  add("leakage reactance omega_b L_sigma / Z_b (pu)", p.current.x_sigma, {i_fs, ls});
-  add("speed PI kp (pu)", p.speed.pi.kp, {bw_s, M("mechanics", "inertia"), i_fs});
-  add("speed PI ki h (pu)", p.speed.pi.ki_step, {bw_s, pwm, M("mechanics", "inertia")});
+  add_cl("current PI kp (pu)", p.current.pi.kp, {bw_c, i_fs, ls});
+  add_cl("current PI ki h (pu)", p.current.pi.ki_step, {bw_c, pwm, rs});
+  add_cl("leakage reactance omega_b L_sigma / Z_b (pu)", p.current.x_sigma, {i_fs, ls});
+  add_cl("speed PI kp (pu)", p.speed.pi.kp, {bw_s, M("mechanics", "inertia"), i_fs});
+  add_cl("speed PI ki h (pu)", p.speed.pi.ki_step, {bw_s, pwm, M("mechanics", "inertia")});
   const ConfigKey bw_sl = S("control", "speed_bandwidth_low_speed");
-  add("low-speed speed PI kp (pu)", p.speed.pi_low_speed.kp, {bw_sl, M("mechanics", "inertia"), i_fs});
-  add("low-speed speed PI ki h (pu)", p.speed.pi_low_speed.ki_step, {bw_sl, pwm, M("mechanics", "inertia")});
-  add("low-speed limit (pu)", p.speed.low_speed_limit, {S("control", "low_speed_limit"), f_rated});
-  add("low-speed blend (pu)", p.speed.low_speed_blend, {S("control", "low_speed_blend"), f_rated});
-  add("speed-reference slew per step (pu)", p.speed.max_accel_step, {S("control", "max_accel"), pwm});
-  add("rotor-flux model decay (1 - exp(-h / T_r))", p.flux_model.decay, {pwm, rr});
-  add("Lm in pu", p.flux_model.lm_pu, {i_fs, lm});
-  add("slip gain (Lm / T_r I_b / (psi_b omega_b), pu)", p.flux_model.slip_gain, {i_fs, rr});
-  add("minimum model flux (pu)", p.flux_model.min_flux, {flux});
-  add("field-weakening trim gain per step", p.flux_ref.trim_gain_step, {pwm});
-  add("field-weakening speed (pu)", p.flux_ref.omega_fw, {f_rated});
-  add("stator inductance omega_b Ls / Z_b (pu)", p.voltage_limit.ls, {i_fs, ls});
-  add("stator resistance for the voltage limit (pu)", p.voltage_limit.rs, {i_fs, rs});
-  add("voltage-limit filter (h / 2 ms)", p.voltage_limit.filter, {pwm});
+  add_cl("low-speed speed PI kp (pu)", p.speed.pi_low_speed.kp, {bw_sl, M("mechanics", "inertia"), i_fs});
+  add_cl("low-speed speed PI ki h (pu)", p.speed.pi_low_speed.ki_step, {bw_sl, pwm, M("mechanics", "inertia")});
+  add_cl("low-speed limit (pu)", p.speed.low_speed_limit, {S("control", "low_speed_limit"), f_rated});
+  add_cl("low-speed blend (pu)", p.speed.low_speed_blend, {S("control", "low_speed_blend"), f_rated});
+  add_cl("speed-reference slew per step (pu)", p.speed.max_accel_step, {S("control", "max_accel"), pwm});
+  add_cl("rotor-flux model decay (1 - exp(-h / T_r))", p.flux_model.decay, {pwm, rr});
+  add_cl("Lm in pu", p.flux_model.lm_pu, {i_fs, lm});
+  add_cl("slip gain (Lm / T_r I_b / (psi_b omega_b), pu)", p.flux_model.slip_gain, {i_fs, rr});
+  add_cl("minimum model flux (pu)", p.flux_model.min_flux, {flux});
+  add_cl("field-weakening trim gain per step", p.flux_ref.trim_gain_step, {pwm});
+  add_cl("field-weakening speed (pu)", p.flux_ref.omega_fw, {f_rated});
+  add_cl("stator inductance omega_b Ls / Z_b (pu)", p.voltage_limit.ls, {i_fs, ls});
+  add_cl("stator resistance for the voltage limit (pu)", p.voltage_limit.rs, {i_fs, rs});
+  add_cl("voltage-limit filter (h / 2 ms)", p.voltage_limit.filter, {pwm});
   add("dead time per period", p.modulator.dead_time_fraction, {S("inverter", "dead_time"), pwm});
   add("device drop (pu)", p.modulator.device_drop, {S("inverter", "device_drop"), v_fs});
   add("dead-time current band (pu)", p.modulator.current_band, {S("control", "deadtime_current_band"), i_fs});
@@ -164,9 +173,9 @@ std::vector<FixedPointIssue> fixed_point_quantities(const afo::fw::DriveConfig& 
   add_est("innovation current floor ((0.1 rated_flux / Lm)^2, pu^2)", p.observer.min_current_sq, {i_fs, flux, lm});
 
   // Protection.
-  add("stall speed error (pu)", p.stall_speed_error, {w_max, f_rated});
-  add("stall acceleration per speed-loop step (pu)", p.stall_min_accel, {pwm, f_rated});
-  add("stall filter", p.stall_filter, {pwm});
+  add_cl("stall speed error (pu)", p.stall_speed_error, {w_max, f_rated});
+  add_cl("stall acceleration per speed-loop step (pu)", p.stall_min_accel, {pwm, f_rated});
+  add_cl("stall filter", p.stall_filter, {pwm});
   add("open-phase current threshold (pu)", p.open_phase_current, {i_fs, flux, lm});
   add("current-sum threshold (pu)", p.current_sum_max, {i_fs, i_max});
   return out;

@@ -1,5 +1,7 @@
 #include "hal_host/hil_simulation.h"
 
+#include <type_traits>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,8 @@ using afo::fw::DlogChannel;
 
 template <typename T>
 BasicHilSimulation<T>::BasicHilSimulation(const Scenario& scenario) : scenario_(scenario) {
+  // The fixed-point firmware cannot hold this configuration (load_scenario found why).
+  if (!std::is_same<T, float>::value && scenario_.fixed_point_error) throw *scenario_.fixed_point_error;
   plant_ = std::make_unique<afo::plant::Plant>(scenario_.plant);
   hal_ = std::make_unique<HostHal>(*plant_, scenario_.drive.board.pwm_period_counts,
                                    1.1 * scenario_.drive.protection.overcurrent);

@@ -51,9 +51,13 @@ Scenario load_scenario(const std::string& path) {
     s.log_decimation = static_cast<int>(d);
   }
   doc.reject_unread_keys();
-  // The firmware's coefficients must fit its fixed-point build (Q24) too: rejected before anything
-  // runs, with the key that sets the quantity (hal_host/fixed_point_check.h).
-  reject_fixed_point_unsafe(s.drive, root, motor_file);
+  // Whether the firmware's coefficients fit its fixed-point build, with the key that sets the
+  // quantity (hal_host/fixed_point_check.h): only a fixed-point run is refused for it.
+  try {
+    reject_fixed_point_unsafe(s.drive, root, motor_file);
+  } catch (const afo::cfg::ConfigError& e) {
+    s.fixed_point_error = e;
+  }
   return s;
 }
 

@@ -1,10 +1,53 @@
+#include <cstdio>
 #include <string>
+
+#include "firmware/default_config.h"
 
 #include "scenario_sections.h"
 
 namespace afo::host::scenario_detail {
 
 using afo::cfg::TableView;
+
+namespace {
+
+std::string amps(double v, const char* unit) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.4g %s", v, unit);
+  return b;
+}
+
+// The sensors must measure what the drive can do to this motor (docs/reliability.md, "Bad
+// input"): a current ADC whose full scale lies below the overcurrent trip level clips at its rail
+// before the protection sees the current (it trips "ADC at rail" on a healthy load step instead),
+// and a DC-link ADC whose full scale lies below the link's maximum cannot see an overvoltage. The
+// levels are the product rules' (firmware/default_config.h, default_rules).
+void check_sensors_measure_motor(const TableView& root, const Scenario& s) {
+  const auto& sen = s.plant.sensors;
+  const auto& m = s.plant.motor;
+  // At the full-scale key if the file sets it; else at what the file sets instead (the link
+  // voltage, or the motor).
+  const auto fail_at = [&](const char* key, const char* table, const char* other, const std::string& why) {
+    auto t = root.optional_table("sensors");
+    if (t && t->has(key)) t->fail(key, why);
+    auto o = root.optional_table(table);
+    if (o && o->has(other)) o->fail(other, why + " (sensors." + key + " is its default)");
+    root.table("scenario").fail("motor", why + " (sensors." + key + " is its default)");
+  };
+  const double i_trip = afo::fw::default_rules::overcurrent_trip(static_cast<float>(m.max_current));
+  if (sen.current_full_scale < i_trip)
+    fail_at("current_full_scale", "scenario", "motor",
+            "the current ADC full scale " + amps(sen.current_full_scale, "A") + " is below the overcurrent trip level " +
+                amps(i_trip, "A") + " (1.4 x the motor's max_current " + amps(m.max_current, "A") +
+                "): it cannot measure the motor's currents");
+  const double v_max = afo::fw::default_rules::dc_link_max(static_cast<float>(s.plant.inverter.dc.vdc_nominal));
+  if (sen.vdc_full_scale < v_max)
+    fail_at("vdc_full_scale", "inverter", "vdc", "the DC-link ADC full scale " + amps(sen.vdc_full_scale, "V") +
+                                  " is below the link's maximum " + amps(v_max, "V") +
+                                  " (1.4 x the nominal inverter.vdc, the overvoltage trip level)");
+}
+
+}  // namespace
 
 void read_plant(const TableView& root, Scenario& s) {
   // Inverter and DC link.
@@ -61,6 +104,7 @@ void read_plant(const TableView& root, Scenario& s) {
     if (auto t = root.optional_table("sensors")) t->fail("vdc_full_scale", "must exceed the nominal DC-link voltage");
     root.table("inverter").fail("vdc", "must be below the DC-link ADC full scale (sensors.vdc_full_scale, default 800 V)");
   }
+  check_sensors_measure_motor(root, s);
 
 
   // Mechanics and load.

@@ -5,7 +5,10 @@
 // converts each to Fixed<24>, which saturates above 128 and truncates below 2^-24 to zero. This
 // check recomputes those coefficients in float and rejects a configuration where one of them, or
 // one of the products the ISR forms from the configuration's limits, does not fit
-// (docs/reliability.md, "Bad input"). Run by load_scenario for every scenario.
+// (docs/reliability.md, "Bad input"). Run by load_scenario for every scenario, which keeps the
+// result in Scenario::fixed_point_error: only a fixed-point run (FixedHilSimulation,
+// afodrive-hil --fixed-point) is refused, and only for what its mode runs (V/f: no controllers,
+// no observer; sensored and current modes: no estimator group).
 #include <string>
 #include <vector>
 

@@ -2,10 +2,12 @@
 // A host closed-loop scenario: which motor, how long, which inverter and sensors, the speed
 // reference and load profiles, what the firmware believes about the motor (mismatches), and what
 // to log. Read from a TOML file (docs/file-formats.md); every error names file, line and key.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "config/config_error.h"
 #include "config/motor_params.h"
 #include "estimator_research/research_laws.h"
 #include "firmware/drive_config.h"
@@ -56,6 +58,9 @@ struct Scenario {
   double isr_time = 25e-6;                // [s] every ISR's duration on the HAL's simulated clock ([timing])
   bool wall_clock = false;                // [timing] clock = "wall": the HAL's clock is the host's
   std::vector<FaultEvent> faults;         // sorted by time
+  // Why the fixed-point build cannot run this configuration (file:line: key, as load_scenario
+  // would have thrown it), if it cannot: a float run ignores it (hal_host/fixed_point_check.h).
+  std::optional<afo::cfg::ConfigError> fixed_point_error;
 };
 
 // Reads a scenario file (and the motor file it names); throws afo::cfg::ConfigError.
