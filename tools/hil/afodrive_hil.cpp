@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
     std::cerr << "afodrive-hil: " << e.what() << "\n";
     return 2;
   }
+  if (fixed_point && scenario.fixed_point_error) {  // only the fixed-point build needs the range
+    std::cerr << "afodrive-hil: " << scenario.fixed_point_error->what() << "\n";
+    return 2;
+  }
   if (decimation > 0) scenario.log_decimation = decimation;
   std::filesystem::create_directories(out_dir);
   if (trace_path.empty()) trace_path = out_dir + "/" + scenario.name + ".csv";
