@@ -368,7 +368,8 @@ TYPED_TEST(FaultCodes, StallTripsAfterTheStallTime) {
   this->expect_running(TestFixture::step(this->p(), s, this->frame(), c));
 }
 
-// 12: a phase current near zero (below 0.2 of its reference) while the reference is large, for
+// 12: a phase current near zero (below 0.2 of its delivered reference: the current reference through
+// the current loop's response, DriveState::i_ref_delivered) while that reference is large, for
 // open_phase_time of such samples; the phase is latched. The boundary is found on the phase with
 // the largest current: moving its code from zero current towards the measured one, the last code
 // whose current is below 0.2 of that ISR's reference (the reference itself depends on the
@@ -387,8 +388,8 @@ TYPED_TEST(FaultCodes, OpenPhaseTripsWithThePhase) {
     f.current[k] = static_cast<uint16_t>(code);
     const auto probe = this->step(s0, f);
     S ref[3];
-    afo::ctl::inverse_clarke(afo::ctl::inverse_park(probe.s.i_ref, afo::num::unit_vector(s0.theta_e)), ref[0], ref[1],
-                             ref[2]);
+    afo::ctl::inverse_clarke(afo::ctl::inverse_park(probe.s.i_ref_delivered, afo::num::unit_vector(s0.theta_e)), ref[0],
+                             ref[1], ref[2]);
     return afo::num::abs(ref[k]);
   };
   int32_t code = s0.offset[k];

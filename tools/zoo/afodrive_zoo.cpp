@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   int jobs = 0, seeds = 5, first_seed = 11;
   std::string only;
   bool fixed_point = false;
+  std::vector<std::string> overrides;
   app.add_option("--motors", motors_arg, "motor folder or motor files (default motors/)");
   app.add_option("--out", out_dir, "output folder: scenarios/, zoo.csv, zoo.md");
   app.add_option("--jobs", jobs, "parallel runs (default: the number of cores)")->check(CLI::Range(0, 256));
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   app.add_option("--first-seed", first_seed, "first noise seed (default 11)");
   app.add_option("--scenarios", only, "comma-separated subset of the standard set (default: all)");
   app.add_flag("--fixed-point", fixed_point, "run the firmware built in fixed point (control Q24, estimator group Q)");
+  app.add_option("--set", overrides, "table.key=value set in every generated scenario (a study; TOML value text)");
   CLI11_PARSE(app, argc, argv);
 
   std::vector<std::string> motor_files;
@@ -70,15 +72,15 @@ int main(int argc, char** argv) {
     for (const std::string& f : motor_files) ratings.push_back(afo::zoo::motor_ratings(f));
     for (const afo::zoo::MotorRatings& m : ratings) {
       // The firmware's own magnetising time for this motor: read from a probe of the generated set.
-      const afo::zoo::Case probe = afo::zoo::make_case(m, kinds.front(), afo::zoo::Variant::ideal, first_seed, scen_dir, 0.0);
+      const afo::zoo::Case probe = afo::zoo::make_case(m, kinds.front(), afo::zoo::Variant::ideal, first_seed, scen_dir, 0.0, overrides);
       const double t_mag = afo::host::load_scenario(probe.scenario_path).drive.control.magnetise_time;
       for (afo::zoo::Kind k : kinds) {
-        cases.push_back(afo::zoo::make_case(m, k, afo::zoo::Variant::ideal, first_seed, scen_dir, t_mag));
+        cases.push_back(afo::zoo::make_case(m, k, afo::zoo::Variant::ideal, first_seed, scen_dir, t_mag, overrides));
         for (int s = 0; s < seeds; ++s)
-          cases.push_back(afo::zoo::make_case(m, k, afo::zoo::Variant::realistic, first_seed + s, scen_dir, t_mag));
+          cases.push_back(afo::zoo::make_case(m, k, afo::zoo::Variant::realistic, first_seed + s, scen_dir, t_mag, overrides));
       }
     }
-  } catch (const afo::cfg::ConfigError& e) {
+  } catch (const std::exception& e) {  // a bad motor file (file:line: key) or override
     std::fprintf(stderr, "afodrive-zoo: %s\n", e.what());
     return 2;
   }

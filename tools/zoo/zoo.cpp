@@ -110,7 +110,7 @@ MotorRatings motor_ratings(const std::string& motor_path) {
 //    20 ms. A load step is a step.
 //  - After each change the reference holds for 2 s: 1 s to settle, then 1 s of statistics.
 Case make_case(const MotorRatings& m, Kind kind, Variant variant, int seed, const std::string& dir,
-               double magnetise_time) {
+               double magnetise_time, const std::vector<std::string>& overrides) {
   Case c;
   c.motor = &m;
   c.kind = kind;
@@ -214,8 +214,18 @@ Case make_case(const MotorRatings& m, Kind kind, Variant variant, int seed, cons
   s << p.toml() << "\n" << loads;
   s << "[estimator]\ngain_design = \"stabilised\"\nrs_adaptation_start = " << fmt(t0) << "\n\n";
   s << "[log]\ndecimation = 10\n";
+  std::string text = s.str();
+  for (const std::string& o : overrides) {
+    const size_t dot = o.find('.'), eq = o.find('=');
+    if (dot == std::string::npos || eq == std::string::npos || eq < dot)
+      throw std::invalid_argument("override '" + o + "' must read table.key=value");
+    const std::string table = "[" + o.substr(0, dot) + "]\n", line = o.substr(dot + 1, eq - dot - 1) + " = " + o.substr(eq + 1) + "\n";
+    const size_t at = text.find(table);
+    if (at == std::string::npos) text += "\n" + table + line;
+    else text.insert(at + table.size(), line);
+  }
   std::filesystem::create_directories(dir);
-  std::ofstream(c.scenario_path) << s.str();
+  std::ofstream(c.scenario_path) << text;
   if (kind == Kind::field_weakening) {
     // The flux that puts the steady voltage at 1.5 x rated speed and the load on the flux
     // reference's target (flux_reference.h: voltage_margin of the circle), by bisection.

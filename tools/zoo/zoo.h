@@ -48,7 +48,10 @@ struct Case {
 };
 
 // Writes the scenario file of (motor, kind, variant, seed) under dir and returns the case.
-Case make_case(const MotorRatings& m, Kind kind, Variant variant, int seed, const std::string& dir, double magnetise_time);
+// `overrides`: "table.key=value" lines set in the generated file (a study, e.g.
+// "control.speed_bandwidth_low_speed=121"; the value is TOML text).
+Case make_case(const MotorRatings& m, Kind kind, Variant variant, int seed, const std::string& dir, double magnetise_time,
+               const std::vector<std::string>& overrides = {});
 
 struct Limits {
   double steady = 0.0;         // [rad/s] steady estimate and tracking error

@@ -29,6 +29,8 @@ inline float observer_n(const MotorConfig& m) { return m.lm / (m.lr * (m.ls - m.
 // out), so Kp n sets the adaptation's crossover for every motor. 870 1/s: the gains validated on
 // the paper's motor (Kp = 300 at n = 2.900 1/H), held for every motor.
 const float kSpeedAdaptationLoopGain = 870.1f;
+// The low-speed speed loop's bandwidth is this many times below the adaptation's crossover.
+const float kLowSpeedLoopSeparation = 7.2f;
 // Ki / Kp [1/s]: the PI zero of the speed adaptation, a decade below its crossover.
 const float kSpeedAdaptationZero = 100.0f;
 // The Rs adaptation is kept 20 x slower than the speed adaptation's PI zero (docs/equations.md
@@ -77,10 +79,12 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   ctl.current_balance_time = 0.5f;
   // A faster speed loop near zero speed keeps the sensorless equilibrium stable under an observer
   // Rs error (docs/equations.md 8.2), blended to the design bandwidth between 20 and 40 rad/s
-  // mechanical. 5 / T_r: 121 rad/s on the paper's motor, inside the window (about 100..180 rad/s)
-  // where tools/analysis/fig11_equilibria.py finds its +20 % Rs equilibrium stable; 41 rad/s on
-  // motors/generic_2p2kw.toml. A rule fitted on two motors, not a derivation.
-  ctl.speed_bandwidth_low_speed = 5.0f / t_r;
+  // mechanical. Its bandwidth is tied to the speed adaptation's crossover Kp n (which the gains
+  // below hold for every motor): 1/7.2 of it, 121 rad/s, inside the window (about 100..180 rad/s)
+  // where tools/analysis/fig11_equilibria.py finds the paper motor's +20 % Rs equilibrium stable.
+  // (5 / T_r, the rule before, gave 20..57 rad/s on the motors with a long rotor time constant:
+  // the Fig. 14 hold ran away on motors/fitzgerald_7p5kw.toml.)
+  ctl.speed_bandwidth_low_speed = default_rules::kSpeedAdaptationLoopGain / default_rules::kLowSpeedLoopSeparation;
   ctl.low_speed_limit = 20.0f;
   ctl.low_speed_blend = 20.0f;
 
@@ -116,7 +120,7 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   pr.stall_min_accel = default_rules::quasi_steady_accel(m);
   pr.stall_time = 0.5f;
   // Open phase: 0.4 x the rated magnetising current on a phase's reference, 3 ms.
-  pr.open_phase_current = 0.4f * default_rules::rated_magnetising_current(m);
+  pr.open_phase_current = 0.25f * default_rules::rated_magnetising_current(m);
   pr.open_phase_time = 3e-3f;
   // Current-sum plausibility: 5 % of the current limit (+ 5 % of the largest phase current), 1 ms.
   pr.current_sum_max = 0.05f * m.max_current;

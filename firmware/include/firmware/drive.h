@@ -58,6 +58,10 @@ struct DriveState {
   T torque_ref;                  // [pu]
   T flux_ref;                    // [pu]
   num::Complex<T> i_ref;         // [pu, dq]
+  // i_ref through the current loop's designed response (a first-order lag of 1 / alpha_c +
+  // 1.5 h, docs/equations.md 8.1): the current a healthy machine carries now, which the
+  // open-phase rule compares the measurement with (protection/open_phase.h).
+  num::Complex<T> i_ref_delivered; // [pu, dq]
   num::Complex<T> i_dq;          // [pu]
   num::Complex<T> v_dq;          // [pu]
   num::Complex<T> i_ab;          // [pu]
@@ -140,6 +144,7 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.omega_s = T(0.0f);
   s.torque_ref = T(0.0f);
   s.i_ref = num::Complex<T>();
+  s.i_ref_delivered = num::Complex<T>();
   s.v_dq = num::Complex<T>();
   s.v_pending = num::Complex<T>();
   s.loss_pending = num::Complex<T>();

@@ -63,6 +63,7 @@ struct DriveParams {
   T stall_filter;              // h_speed / tau
   int32_t stall_steps;         // speed-loop steps
   T open_phase_current;        // [pu]
+  T open_phase_filter;         // h / (1 / alpha_c + 1.5 h): the current loop's response per step
   int32_t open_phase_steps;    // informative samples, 0 = off
   T current_sum_max;           // [pu]
   T current_sum_rel;           // fraction of the largest phase current added to the threshold
@@ -70,6 +71,9 @@ struct DriveParams {
   uint32_t isr_budget_ticks;   // ISR duration limit in HAL timer ticks (isr.h), 0 = off
   int32_t rs_clamp_steps;      // ISR periods with Rs adaptation at its clamp that trip, 0 = off
 };
+
+// Flux-trim integral gain times the rotor time constant (see make_drive_params).
+const float kFluxTrimGainTr = 0.82f;
 
 namespace detail {
 // Steady-state stator voltage magnitude in the field frame at rated flux lam, torque te and
@@ -160,7 +164,12 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.flux_ref.rated_flux = T(m.rated_flux / b.flux);
   p.flux_ref.min_flux = T(0.2f * m.rated_flux / b.flux);
   p.flux_ref.voltage_margin = T(0.98f);
-  p.flux_ref.trim_gain_step = T(20.0f * h);
+  // The voltage loop's flux trim acts through the rotor flux, which follows its reference with
+  // the rotor time constant: its integral gain is 0.82 / T_r [flux pu per voltage pu per s]
+  // (docs/equations.md 8.3; 20 1/s on the paper motor, T_r = 41 ms). A fixed gain let the loop
+  // of a motor with a long T_r oscillate at the voltage limit (motors/generic_2p2kw.toml, T_r =
+  // 0.12 s: speed cycling 140..151 rad/s at rated load and speed with 20 1/s).
+  p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h);
   p.flux_ref.omega_fw = T(w_lo / b.speed);
 
   const float l_to_pu = b.current / b.flux;
@@ -273,6 +282,8 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.stall_steps = static_cast<int32_t>(c.protection.stall_time / h_speed);
   p.open_phase_current = T(c.protection.open_phase_current / b.current);
   p.open_phase_steps = static_cast<int32_t>(c.protection.open_phase_time / h + 0.5f);
+  // The current loop's closed-loop time constant 1 / alpha_c + 1.5 h (docs/equations.md 8.1).
+  p.open_phase_filter = T(h / (1.0f / c.control.current_bandwidth + delay));
   // At least 4 counts: three channels' quantisation alone can leave 1.5 counts in the sum.
   const float sum_max = c.protection.current_sum_max / b.current;
   p.current_sum_max = T(sum_max > 4.0f / half_range ? sum_max : 4.0f / half_range);

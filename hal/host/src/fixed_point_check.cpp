@@ -177,6 +177,7 @@ std::vector<FixedPointIssue> fixed_point_quantities(const afo::fw::DriveConfig& 
   add_cl("stall acceleration per speed-loop step (pu)", p.stall_min_accel, {pwm, f_rated});
   add_cl("stall filter", p.stall_filter, {pwm});
   add("open-phase current threshold (pu)", p.open_phase_current, {i_fs, flux, lm});
+  add_cl("open-phase reference filter (h / (1 / alpha_c + 1.5 h))", p.open_phase_filter, {bw_c, pwm});
   add("current-sum threshold (pu)", p.current_sum_max, {i_fs, i_max});
   return out;
 }

@@ -1,7 +1,13 @@
 #ifndef AFODRIVE_FIRMWARE_PROTECTION_OPEN_PHASE_H
 #define AFODRIVE_FIRMWARE_PROTECTION_OPEN_PHASE_H
 //  12  open phase   for each phase k, the current reference projected on k against the measured
-//                   phase current (docs/reliability.md, section 1): a sample with |i_ref,k| above
+//                   phase current (docs/reliability.md, section 1). The reference is the one the
+//                   current loop delivers, i_ref through the loop's designed first-order response
+//                   (DriveState::i_ref_delivered): the speed PI's output carries the speed
+//                   estimate's noise times its gain, which the 250 Hz current loop cannot follow
+//                   sample by sample, and the raw reference's swings once counted a healthy phase
+//                   near its zero crossing as open (motors/krause_2p2kw.toml, Fig. 12 profile,
+//                   realistic sensors). A sample with |i_ref,k| above
 //                   protection.open_phase_current and |i_k| < 0.2 |i_ref,k| counts one,
 //                   |i_k| > 0.5 |i_ref,k| resets the count; samples with a small reference do not
 //                   change it (a phase current crosses zero twice per electrical period, and a
@@ -22,9 +28,10 @@ namespace protection {
 // unit: e^{j theta_e} of this sample (the frame of s.i_ref). Returns true if it tripped.
 template <typename T>
 inline bool open_phase_check(const DriveParams<T>& p, DriveState<T>& s, const num::Complex<T>& unit) {
+  s.i_ref_delivered = s.i_ref_delivered + (s.i_ref - s.i_ref_delivered) * p.open_phase_filter;
   if (p.open_phase_steps <= 0) return false;
   T ref[3];
-  ctl::inverse_clarke(ctl::inverse_park(s.i_ref, unit), ref[0], ref[1], ref[2]);
+  ctl::inverse_clarke(ctl::inverse_park(s.i_ref_delivered, unit), ref[0], ref[1], ref[2]);
   for (int16_t k = 0; k < 3; ++k) {
     const T r = num::abs(ref[k]);
     const T m = num::abs(s.i_phase[k]);
