@@ -26,7 +26,7 @@ target_compile_definitions(afodrive-sweep PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE
 
 # afodrive-zoo (the standard scenario set on every motor of a folder); afo_zoo is the reusable
 # part (tests/zoo).
-add_library(afo_zoo STATIC zoo/zoo.cpp)
+add_library(afo_zoo STATIC zoo/zoo.cpp zoo/transplant.cpp)
 target_include_directories(afo_zoo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/zoo)
 target_link_libraries(afo_zoo PUBLIC afo_hal_host PRIVATE afo_warnings)
 add_executable(afodrive-zoo zoo/afodrive_zoo.cpp)

@@ -38,7 +38,7 @@ const float kSpeedAdaptationZero = 100.0f;
 const float kRsAdaptationSlowdown = 20.0f;
 // Quasi-steady operation: the dynamic torque J |d omega/dt| below this fraction of the rated
 // torque (0.93 %: 20 rad/s^2 on the paper motor, where the Rs gate was validated).
-const float kQuasiSteadyTorqueFraction = 0.00933f;
+const float kQuasiSteadyTorqueFraction = 0.009333f;
 inline float quasi_steady_accel(const MotorConfig& m) {
   return kQuasiSteadyTorqueFraction * m.rated_torque / m.inertia;
 }
