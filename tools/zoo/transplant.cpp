@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <toml++/toml.hpp>
+#include <toml++/toml.h>
 
 #include "config/config_error.h"
 #include "hal_host/scenario.h"
@@ -24,6 +24,15 @@ void shift(toml::table& t, const char* key, double dt) {
   }
 }
 toml::table* sub(toml::table& t, const char* key) { return t.get_as<toml::table>(key); }
+// Replaces a number array by f(x) of each element (times: the start, 0, stays).
+template <class F>
+void map_array(toml::table& t, const char* key, F f) {
+  auto* v = t.get_as<toml::array>(key);
+  if (!v) return;
+  toml::array out;
+  for (auto& x : *v) out.push_back(f(x.value<double>().value_or(0.0)));
+  t.insert_or_assign(key, std::move(out));
+}
 
 }  // namespace
 
@@ -58,10 +67,7 @@ Transplant transplant_scenario(const std::string& scenario_path, const MotorRati
     scale(*t, "current_full_scale", ki);
     scale(*t, "vdc_full_scale", kv);
   }
-  if (auto* t = sub(doc, "speed_reference"))
-    if (auto* v = t->get_as<toml::array>("values"))
-      for (auto& x : *v)
-        if (auto d = x.value<double>()) x = toml::value<double>(*d * ks);
+  if (auto* t = sub(doc, "speed_reference")) map_array(*t, "values", [&](double w) { return w * ks; });
   if (auto* t = sub(doc, "mechanics")) scale(*t, "initial_speed", ks);
   for (const char* arr : {"load", "fault"})
     if (auto* a = doc.get_as<toml::array>(arr))
@@ -82,10 +88,7 @@ Transplant transplant_scenario(const std::string& scenario_path, const MotorRati
   }
   const double dt = tp.time_shift;
   shift(sc, "duration", dt);
-  if (auto* t = sub(doc, "speed_reference"))
-    if (auto* v = t->get_as<toml::array>("times"))
-      for (auto& x : *v)
-        if (auto d = x.value<double>(); d && *d > 0.0) x = toml::value<double>(*d + dt);
+  if (auto* t = sub(doc, "speed_reference")) map_array(*t, "times", [&](double x) { return x > 0.0 ? x + dt : x; });
   if (auto* t = sub(doc, "mechanics")) shift(*t, "brake_release", dt);
   if (auto* t = sub(doc, "estimator")) shift(*t, "rs_adaptation_start", dt);
   if (auto* t = sub(doc, "motor_drift")) {
