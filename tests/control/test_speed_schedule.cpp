@@ -78,9 +78,11 @@ TEST(SpeedSchedule, DriveParamsScaleTheGainsWithTheBandwidth) {
   const float r = c.control.speed_bandwidth_low_speed / c.control.speed_bandwidth;  // about 6 on the paper motor
   EXPECT_NEAR(p.speed.pi_low_speed.kp / p.speed.pi.kp, r, 1e-4f * r);            // kp = 2 a J
   EXPECT_NEAR(p.speed.pi_low_speed.ki_step / p.speed.pi.ki_step, r * r, 1e-4f * r * r);  // ki = a^2 J
-  // The product's rule: 5 / T_r.
-  const double t_r = c.motor.lr / c.motor.rr;
-  EXPECT_NEAR(c.control.speed_bandwidth_low_speed, 5.0 / t_r, 1e-3);
+  // The product's rule (docs/equations.md 8.8): the speed adaptation's crossover Kp n over 7.2,
+  // 870.076 / 7.2 = 120.84 rad/s for every motor.
+  EXPECT_NEAR(c.control.speed_bandwidth_low_speed, 870.075867 / 7.2, 1e-3);
+  EXPECT_NEAR(c.estimator.speed_kp * (c.motor.lm / (c.motor.lr * (c.motor.ls - c.motor.lm * c.motor.lm / c.motor.lr))),
+              870.075867, 1e-2);
   // Limits in per unit of the mechanical base speed.
   EXPECT_NEAR(p.speed.low_speed_limit * p.base.mech_speed, c.control.low_speed_limit, 1e-4);
   EXPECT_NEAR(p.speed.low_speed_blend * p.base.mech_speed, c.control.low_speed_blend, 1e-4);

@@ -240,6 +240,6 @@ TEST(ConfigAgreement, C2000ConfigIsTheRuleForTheMotorFile) {
   const DriveConfig c2000 = afo::c2000::c2000_drive_config(afo::fw::kModeSensorless);
   const DriveConfig host = afo::fw::default_drive_config(afo::host::motor_config(paper()), afo::c2000::c2000_board());
   expect_same(c2000, host, "C2000 vs host rule");
-  // The documented rule for the low-speed speed loop, 5 / T_r, at the paper motor's T_r.
-  EXPECT_NEAR(c2000.control.speed_bandwidth_low_speed, 5.0 / (1.15351129 / 28.0136), 1e-3);
+  // The documented rule for the low-speed speed loop (docs/equations.md 8.8): Kp n / 7.2.
+  EXPECT_NEAR(c2000.control.speed_bandwidth_low_speed, 870.075867 / 7.2, 1e-3);
 }

@@ -31,7 +31,7 @@ const char* state_label(int32_t id) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // --fixed: the fixed-point image (AFO_SCALAR=fixed: control Q24, estimator Q27) on a recording of
+  // --fixed: the fixed-point image (AFO_SCALAR=fixed: control Q24, estimator Q26) on a recording of
   // that build's closed loop.
   const bool fixed = argc > 1 && std::string(argv[1]) == "--fixed";
   if (fixed) {

@@ -1,5 +1,5 @@
 // The same firmware source in fixed point (numeric/fixed.h, IQmath semantics; control
-// group Q24, estimator group Q27, firmware/scalar_groups.h) runs the paper scenarios in the host
+// group Q24, estimator group Q26, firmware/scalar_groups.h) runs the paper scenarios in the host
 // closed loop, meets the same must-show figures, and its speed estimate (10 ms means) stays within
 // a stated bound of the float build's over each scenario.
 #include <gtest/gtest.h>

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output folder for trace and plot");
   app.add_option("--trace", trace_path, "trace file (default OUT/<scenario name>.csv)");
   app.add_flag("--no-plot", no_plot, "do not render the PNG plot");
-  app.add_flag("--fixed-point", fixed_point, "run the firmware built in fixed point (control Q24, estimator Q27)");
+  app.add_flag("--fixed-point", fixed_point, "run the firmware built in fixed point (control Q24, estimator Q26, firmware/scalar_groups.h)");
   app.add_option("--decimation", decimation, "ISR periods per trace row, overriding the scenario's [log] decimation")
       ->check(CLI::Range(1, 100000));
   app.add_flag("--fixed-columns", fixed_columns,

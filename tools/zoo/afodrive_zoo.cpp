@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seeds, "ADC noise seeds per realistic case (default 5)")->check(CLI::Range(1, 1000));
   app.add_option("--first-seed", first_seed, "first noise seed (default 11)");
   app.add_option("--scenarios", only, "comma-separated subset of the standard set (default: all)");
-  app.add_flag("--fixed-point", fixed_point, "run the firmware built in fixed point (control Q24, estimator group Q)");
+  app.add_flag("--fixed-point", fixed_point, "run the firmware built in fixed point (control Q24, estimator Q26, firmware/scalar_groups.h)");
   app.add_option("--set", overrides, "table.key=value set in every generated scenario (a study; TOML value text)");
   CLI11_PARSE(app, argc, argv);
 

@@ -26,9 +26,9 @@ inline float rotor_time_constant(const MotorConfig& m) { return m.lr / m.rr; }
 inline float observer_n(const MotorConfig& m) { return m.lm / (m.lr * (m.ls - m.lm * m.lm / m.lr)); }
 // The speed-adaptation loop gain Kp n [1/s] (docs/equations.md 8.8): eps_n = eps / |lam_hat|^2
 // responds to a speed error as n dw / (s + R_sigma / L_sigma) (eq. (21) with the flux divided
-// out), so Kp n sets the adaptation's crossover for every motor. 870 1/s: the gains validated on
-// the paper's motor (Kp = 300 at n = 2.900 1/H), held for every motor.
-const float kSpeedAdaptationLoopGain = 870.1f;
+// out), so Kp n sets the adaptation's crossover for every motor: 870.08 1/s, the gains validated
+// on the paper's motor (Kp = 300 at its n = 2.90025 1/H), held for every motor.
+const float kSpeedAdaptationLoopGain = 870.075867f;
 // The low-speed speed loop's bandwidth is this many times below the adaptation's crossover.
 const float kLowSpeedLoopSeparation = 7.2f;
 // Ki / Kp [1/s]: the PI zero of the speed adaptation, a decade below its crossover.

@@ -240,7 +240,9 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   }
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
-  if (protection::open_phase_check(p, s, unit)) return false;
+  // s.v_mag and s.clipped are the last period's: the voltage circle or the modulator limited it.
+  const bool loop_limited = s.clipped || !(s.v_mag < v_max * T(0.999f));
+  if (protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
   // Indirect field orientation: slip from the torque current and the model flux.
   s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);

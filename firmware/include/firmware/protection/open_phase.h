@@ -7,7 +7,9 @@
 //                   estimate's noise times its gain, which the 250 Hz current loop cannot follow
 //                   sample by sample, and the raw reference's swings once counted a healthy phase
 //                   near its zero crossing as open (motors/krause_2p2kw.toml, Fig. 12 profile,
-//                   realistic sensors). A sample with |i_ref,k| above
+//                   realistic sensors). Samples in which the loop was at its voltage limit change
+//                   nothing (generic_2p2kw braking from 220 rad/s tripped so). A sample with
+//                   |i_ref,k| above
 //                   protection.open_phase_current and |i_k| < 0.2 |i_ref,k| counts one,
 //                   |i_k| > 0.5 |i_ref,k| resets the count; samples with a small reference do not
 //                   change it (a phase current crosses zero twice per electrical period, and a
@@ -25,9 +27,12 @@ struct DriveParams;
 
 namespace protection {
 
-// unit: e^{j theta_e} of this sample (the frame of s.i_ref). Returns true if it tripped.
+// unit: e^{j theta_e} of this sample (the frame of s.i_ref). loop_limited: the current loop
+// was at its voltage limit in the last period, where the current cannot follow its reference at
+// the designed response (a torque reversal in field weakening): the counts hold. Returns true if
+// it tripped.
 template <typename T>
-inline bool open_phase_check(const DriveParams<T>& p, DriveState<T>& s, const num::Complex<T>& unit) {
+inline bool open_phase_check(const DriveParams<T>& p, DriveState<T>& s, const num::Complex<T>& unit, bool loop_limited) {
   s.i_ref_delivered = s.i_ref_delivered + (s.i_ref - s.i_ref_delivered) * p.open_phase_filter;
   if (p.open_phase_steps <= 0) return false;
   T ref[3];
@@ -35,7 +40,7 @@ inline bool open_phase_check(const DriveParams<T>& p, DriveState<T>& s, const nu
   for (int16_t k = 0; k < 3; ++k) {
     const T r = num::abs(ref[k]);
     const T m = num::abs(s.i_phase[k]);
-    if (r > p.open_phase_current) {
+    if (r > p.open_phase_current && !loop_limited) {
       if (m < T(0.2f) * r) ++s.open_phase_count[k];
       else if (m > T(0.5f) * r) s.open_phase_count[k] = 0;
     }

@@ -1,0 +1,8 @@
+# The motor zoo (tools/zoo, afodrive-zoo): the standard scenario set on three motors of motors/
+# (the paper's 250 W, a 2.2 kW and the largest, 75 kW) in both variants, and every injected
+# fault of docs/reliability.md moved to three zoo motors (the 2.2, 18.5 and 75 kW) and detected
+# within its documented time. The whole zoo runs from one command (docs/results.md, "Motor zoo").
+add_executable(test_zoo test_zoo.cpp test_zoo_faults.cpp)
+target_link_libraries(test_zoo PRIVATE afo_zoo GTest::gtest_main afo_warnings)
+target_compile_definitions(test_zoo PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_zoo DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "zoo" TIMEOUT 900)
