@@ -35,7 +35,9 @@ TEST_P(Zoo, StandardSetMeetsTheLimitsWithoutATrip) {
       const afo::zoo::Row r = afo::zoo::run_case(c, false);
       std::printf("%s\n", afo::zoo::markdown_row(r).c_str());
       EXPECT_EQ(r.fault, 0) << c.name << ": " << r.error;
-      if (limits_expected(k)) EXPECT_TRUE(r.pass()) << c.name << ": " << r.misses;
+      if (limits_expected(k)) {
+        EXPECT_TRUE(r.pass()) << c.name << ": " << r.misses;
+      }
     }
 }
 

@@ -50,14 +50,14 @@ const Expected kFaults[] = {
     {"fault_speed_command_beyond_limit", 0, 0.0, 0.0, -1},
 };
 
-struct Run {
+struct FaultRun {
   double injected = -1.0, trip = -1.0;
   int fault = 0;
   bool pwm_on_after = false;
 };
 
-Run run(const afo::host::Scenario& s, double event) {
-  Run r;
+FaultRun run_fault(const afo::host::Scenario& s, double event) {
+  FaultRun r;
   afo::host::HilSimulation sim(s);
   const double period = sim.plant().period();
   const uint64_t n = static_cast<uint64_t>(std::llround(s.duration / period));
@@ -90,7 +90,7 @@ TEST_P(ZooFaults, EveryInjectedFaultIsFoundInItsTime) {
     // Stator frequency at the injection: the source's 20 rad/s mechanical scaled by the speed ratio.
     const double omega_e = 20.0 * tp.speed_ratio * s.plant.motor.pole_pairs;
     const double bound = e.bound + e.per_omega_e / omega_e + 2.0e-4;
-    const Run r = run(s, e.event >= 0.0 ? e.event + tp.time_shift : -1.0);
+    const FaultRun r = run_fault(s, e.event >= 0.0 ? e.event + tp.time_shift : -1.0);
     std::printf("%s on %s: shift %+.3f s, injected %.4f s, trip %d at %.4f s: detection %.2f ms (bound %.2f ms)\n", e.file,
                 GetParam(), tp.time_shift, r.injected, r.fault, r.trip, 1e3 * (r.trip - r.injected), 1e3 * bound);
     if (e.code == 0) {

@@ -2,11 +2,13 @@
 // ratings, ideal and realistic, one table (docs/tools.md, docs/results.md "Motor zoo").
 //   afodrive-zoo [--motors DIR_OR_FILES...] [--out DIR] [--jobs N] [--seeds N] [--scenarios A,B]
 //                [--fixed-point]
-// Writes OUT/scenarios/*.toml (rerun one with afodrive-hil), OUT/zoo.csv and OUT/zoo.md; exits 1
+// Writes OUT/scenarios/*.toml (rerun one with afodrive-hil), OUT/zoo.csv, OUT/zoo.md and
+// OUT/zoo_summary.md (one row per motor, scenario and variant: the worst over the seeds); exits 1
 // if any row misses its limit, 2 on bad input.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -122,7 +124,49 @@ int main(int argc, char** argv) {
                 o(r.fw_voltage_rel).c_str(), r.fault, r.wall, r.pass() ? "pass" : r.misses.c_str());
     if (!r.pass()) ++missed;
   }
-  std::printf("%zu rows, %d missed their limits; table in %s/zoo.csv and %s/zoo.md, scenarios in %s\n", rows.size(), missed,
-              out_dir.c_str(), out_dir.c_str(), scen_dir.c_str());
+  // The summary: one row per motor, scenario and variant, the worst over the seeds.
+  {
+    std::ofstream sum(out_dir + "/zoo_summary.md");
+    sum << "| motor | scenario | variant | runs | est. error [rad/s] | tracking [rad/s] | limit [rad/s] | zero crossing "
+           "[rad/s] | zero hold [rad/s] | FW flux / design | FW voltage / limit | trips | passed |\n"
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (size_t i = 0; i < rows.size();) {
+      size_t j = i;
+      afo::zoo::Row w = rows[i];
+      int trips = 0, passed = 0;
+      std::string trip_codes;
+      for (; j < rows.size() && rows[j].motor == rows[i].motor && rows[j].scenario == rows[i].scenario &&
+             rows[j].variant == rows[i].variant;
+           ++j) {
+        const afo::zoo::Row& r = rows[j];
+        w.err_hat = std::max(w.err_hat, r.err_hat);
+        w.track = std::max(w.track, r.track);
+        w.zero_crossing = std::max(w.zero_crossing, r.zero_crossing);
+        w.zero_hold = std::max(w.zero_hold, r.zero_hold);
+        if (r.fw_flux_rel >= 0.0 && std::fabs(r.fw_flux_rel - 1.0) > std::fabs(w.fw_flux_rel - 1.0)) w.fw_flux_rel = r.fw_flux_rel;
+        if (r.fw_voltage_rel >= 0.0) w.fw_voltage_rel = std::min(w.fw_voltage_rel, r.fw_voltage_rel);
+        if (r.fault) {
+          ++trips;
+          trip_codes += (trip_codes.empty() ? " (" : ", ") + std::to_string(r.fault);
+        }
+        if (r.pass()) ++passed;
+      }
+      const auto f = [](double v) {
+        char b[32];
+        if (v < 0.0) return std::string("-");
+        std::snprintf(b, sizeof b, "%.4g", v);
+        return std::string(b);
+      };
+      const size_t n = j - i;
+      sum << "| " << w.motor << " | " << w.scenario << " | " << w.variant << " | " << n << " | " << f(w.err_hat) << " | "
+          << f(w.track) << " | " << f(w.limits.steady) << " | " << f(w.zero_crossing) << " | " << f(w.zero_hold) << " | "
+          << f(w.fw_flux_rel) << " | " << f(w.fw_voltage_rel) << " | " << trips << (trips ? trip_codes + ")" : "") << " | "
+          << (static_cast<size_t>(passed) == n ? "all" : std::to_string(passed) + " of " + std::to_string(n)) << " |\n";
+      i = j;
+    }
+  }
+  std::printf("%zu rows, %d missed their limits; table in %s/zoo.csv and %s/zoo.md (worst over the seeds: zoo_summary.md), "
+              "scenarios in %s\n",
+              rows.size(), missed, out_dir.c_str(), out_dir.c_str(), scen_dir.c_str());
   return missed ? 1 : 0;
 }

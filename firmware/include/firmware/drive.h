@@ -240,8 +240,12 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   }
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
-  // s.v_mag and s.clipped are the last period's: the voltage circle or the modulator limited it.
-  const bool loop_limited = s.clipped || !(s.v_mag < v_max * T(0.999f));
+  // At the voltage limit with more than half of the voltage taken by the back-EMF (high speed,
+  // field weakening, a hard acceleration near base speed) the current loop cannot follow its
+  // reference at the designed response. s.v_mag, s.clipped and s.omega_e are the last period's.
+  // (At low back-EMF a loop at its limit is what an open phase itself causes.)
+  const bool loop_limited = (s.clipped || !(s.v_mag < v_max * T(0.999f))) &&
+                            !(num::abs(s.omega_e) * lam < T(0.5f) * v_max);
   if (protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
   // Indirect field orientation: slip from the torque current and the model flux.

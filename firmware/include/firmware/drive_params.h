@@ -73,7 +73,7 @@ struct DriveParams {
 };
 
 // Flux-trim integral gain times the rotor time constant (see make_drive_params).
-const float kFluxTrimGainTr = 0.82f;
+const float kFluxTrimGainTr = 2.5f;
 
 namespace detail {
 // Steady-state stator voltage magnitude in the field frame at rated flux lam, torque te and

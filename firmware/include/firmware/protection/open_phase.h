@@ -7,8 +7,9 @@
 //                   estimate's noise times its gain, which the 250 Hz current loop cannot follow
 //                   sample by sample, and the raw reference's swings once counted a healthy phase
 //                   near its zero crossing as open (motors/krause_2p2kw.toml, Fig. 12 profile,
-//                   realistic sensors). Samples in which the loop was at its voltage limit change
-//                   nothing (generic_2p2kw braking from 220 rad/s tripped so). A sample with
+//                   realistic sensors). Samples after a period at the voltage limit with the
+//                   back-EMF above half of it change nothing (generic_2p2kw accelerating at its
+//                   torque limit into field weakening tripped so). A sample with
 //                   |i_ref,k| above
 //                   protection.open_phase_current and |i_k| < 0.2 |i_ref,k| counts one,
 //                   |i_k| > 0.5 |i_ref,k| resets the count; samples with a small reference do not
@@ -28,9 +29,9 @@ struct DriveParams;
 namespace protection {
 
 // unit: e^{j theta_e} of this sample (the frame of s.i_ref). loop_limited: the current loop
-// was at its voltage limit in the last period, where the current cannot follow its reference at
-// the designed response (a torque reversal in field weakening): the counts hold. Returns true if
-// it tripped.
+// was at its voltage limit in the last period with more than half of it taken by the back-EMF,
+// where the current cannot follow its reference at the designed response: the counts hold.
+// Returns true if it tripped.
 template <typename T>
 inline bool open_phase_check(const DriveParams<T>& p, DriveState<T>& s, const num::Complex<T>& unit, bool loop_limited) {
   s.i_ref_delivered = s.i_ref_delivered + (s.i_ref - s.i_ref_delivered) * p.open_phase_filter;
