@@ -165,10 +165,12 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.flux_ref.min_flux = T(0.2f * m.rated_flux / b.flux);
   p.flux_ref.voltage_margin = T(0.98f);
   // The voltage loop's flux trim acts through the rotor flux, which follows its reference with
-  // the rotor time constant: its integral gain is 0.82 / T_r [flux pu per voltage pu per s]
-  // (docs/equations.md 8.3; 20 1/s on the paper motor, T_r = 41 ms). A fixed gain let the loop
-  // of a motor with a long T_r oscillate at the voltage limit (motors/generic_2p2kw.toml, T_r =
-  // 0.12 s: speed cycling 140..151 rad/s at rated load and speed with 20 1/s).
+  // the rotor time constant: its integral gain is 2.5 / T_r [flux pu per voltage pu per s]
+  // (docs/equations.md 8.3; 61 1/s on the paper motor, T_r = 41 ms, 20.5 on
+  // motors/generic_2p2kw.toml, 6.9 on motors/chapman_75kw.toml). 20 1/s for every motor, with the
+  // field weakening designed at half the rated torque, let generic_2p2kw cycle 140..151 rad/s at
+  // rated load and speed; 0.82 / T_r stopped that but left the 18.5 and 75 kW motors 14..20 rad/s
+  // short at 1.5 x rated speed.
   p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h);
   p.flux_ref.omega_fw = T(w_lo / b.speed);
 
