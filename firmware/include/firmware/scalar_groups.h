@@ -12,7 +12,7 @@
 //  - estimator in Q26 (range +-32, resolution 1.5e-8): its signals are per unit and bounded by its
 //    own guards (flux below 3 x rated, speed clamped at 1.5 x max speed, |i| below the overcurrent
 //    trip, about 3 pu on the paper motor), and its per-step increments are small differences of
-//    O(1) numbers, where Q24's resolution (6e-8) biased the low-speed estimate (docs/results.md).
+//    O(1) numbers, where Q24's resolution (6e-8) biased the low-speed estimate.
 //    Its largest coefficient is set by the motor: the rotor time constant over 128 steps,
 //    T_r / (128 h), 3.2 on the paper motor and 31.8 on motors/modelica_18p5kw.toml (T_r = 0.41 s)
 //    at 10 kHz, which Q27 (+-16) could not hold for the three zoo motors above 7.5 kW. The
