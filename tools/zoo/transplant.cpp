@@ -47,6 +47,8 @@ Transplant transplant_scenario(const std::string& scenario_path, const MotorRati
   const double ki = target.motor.max_current / source.motor.max_current;
   const double kv = target.vdc / src.plant.inverter.dc.vdc_nominal;
   const double kp = ks * kt;
+  // Magnetising currents: what a low-load operating current scales with.
+  const double km = (target.motor.rated_flux / target.motor.lm) / (source.motor.rated_flux / source.motor.lm);
   tp.speed_ratio = ks;
   tp.torque_ratio = kt;
 
@@ -75,7 +77,7 @@ Transplant transplant_scenario(const std::string& scenario_path, const MotorRati
         if (auto* t = e.as_table()) {
           scale(*t, "torque", kt);
           scale(*t, "voltage", kv);
-          scale(*t, "limit", ki);
+          scale(*t, "limit", km);  // a sensor saturating within the operating currents
         }
   if (auto* t = sub(doc, "control")) scale(*t, "torque_limit", kt);
 
