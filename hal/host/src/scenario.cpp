@@ -52,11 +52,14 @@ Scenario load_scenario(const std::string& path) {
   }
   doc.reject_unread_keys();
   // Whether the firmware's coefficients fit its fixed-point build, with the key that sets the
-  // quantity (hal_host/fixed_point_check.h): only a fixed-point run is refused for it.
-  try {
-    reject_fixed_point_unsafe(s.drive, root, motor_file);
-  } catch (const afo::cfg::ConfigError& e) {
-    s.fixed_point_error = e;
+  // quantity (hal_host/fixed_point_check.h): only a fixed-point run is refused for it. (Not
+  // with a [supply]: the firmware is not in the loop.)
+  if (!s.plant.sine_supply.direct_on_line) {
+    try {
+      reject_fixed_point_unsafe(s.drive, root, motor_file);
+    } catch (const afo::cfg::ConfigError& e) {
+      s.fixed_point_error = e;
+    }
   }
   return s;
 }
