@@ -260,9 +260,10 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
 
   // At the voltage limit with more than half of the voltage taken by the back-EMF (high speed,
   // field weakening, a hard acceleration near base speed) the current loop cannot follow its
-  // reference at the designed response. s.v_mag, s.clipped and s.omega_e are the last period's.
+  // reference at the designed response. s.v_mag_sq, s.clipped and s.omega_e are the last period's
+  // (|v| below 0.999 v_max compared as its square: no root in the ISR).
   // (At low back-EMF a loop at its limit is what an open phase itself causes.)
-  const bool loop_limited = (s.clipped || !(s.v_mag < v_max * T(0.999f))) &&
+  const bool loop_limited = (s.clipped || !(s.v_mag_sq < v_max * v_max * T(0.998001f))) &&
                             !(num::abs(s.omega_e) * lam < T(0.5f) * v_max);
   if (protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
