@@ -160,8 +160,6 @@ void read_plant(const TableView& root, Scenario& s) {
     if (auto t = root.optional_table("sensors")) t->fail("vdc_full_scale", "must exceed the nominal DC-link voltage");
     root.table("inverter").fail("vdc", "must be below the DC-link ADC full scale (sensors.vdc_full_scale, default 800 V)");
   }
-  check_sensors_measure_motor(root, s);
-
 
   // Mechanics and load.
   if (auto t = root.optional_table("mechanics")) {
@@ -189,6 +187,8 @@ void read_plant(const TableView& root, Scenario& s) {
 
   read_supply(root, s);
   read_winding_temperature(root, s);
+  // The drive's sensors matter only with the firmware in the loop (not with a [supply]).
+  if (!s.plant.sine_supply.direct_on_line) check_sensors_measure_motor(root, s);
 
   if (auto t = root.optional_table("motor_drift")) {
     s.plant.rs_drift_rel = t->number("rs_rel");
