@@ -44,7 +44,6 @@ bool keeps_sign(const TaylorSolution<kZ>& z, int k, int c) {
 }  // namespace
 
 bool ExactIntegrator::linear_circuit(double v0[2], double& r_series) const {
-  if (!system_.machine.linear()) return false;
   if (system_.sine) {
     r_series = 0.0;
     return true;
@@ -53,6 +52,7 @@ bool ExactIntegrator::linear_circuit(double v0[2], double& r_series) const {
 }
 
 bool ExactIntegrator::step(double tb, const double v0[2], double r_series) {
+  if (!system_.machine.linear()) return step_linearised(tb, v0, r_series);
   PlantSystem& s = system_;
   const Machine& machine = s.machine;
   const Mechanics& mechanics = s.mechanics;
@@ -136,14 +136,14 @@ bool ExactIntegrator::step(double tb, const double v0[2], double r_series) {
 bool ExactIntegrator::try_segment(double tb) {
   PlantSystem& s = system_;
   const double t0 = s.t;
-  double y0[kStatesWithoutLedger];
-  std::copy(s.y, s.y + kStatesWithoutLedger, y0);
+  double y0[kStateSize];  // psi_m (iron-loss form) follows the ledger in the layout
+  std::copy(s.y, s.y + kStateSize, y0);
   uint64_t steps = 0;
   while (tb - s.t > 1e-13) {
     double v0[2] = {0.0, 0.0}, r_series = 0.0;
     if (!linear_circuit(v0, r_series) || !step(tb, v0, r_series)) {
       s.t = t0;
-      std::copy(y0, y0 + kStatesWithoutLedger, s.y);
+      std::copy(y0, y0 + kStateSize, s.y);
       return false;
     }
     ++steps;

@@ -5,9 +5,10 @@
 // exact solution (linear_segment.h) at the mean speed of the interval, predicted from the torque
 // and its rate at the interval's start; the speed and angle follow by Simpson's rule on the
 // torque of the exact solution. Where the circuit is not linear over an interval (a leg floating
-// or a phase open, a finite DC link, a nonlinear machine) or may stop being linear inside it (the
+// or a phase open, a finite DC link) or may stop being linear inside it (the
 // current of a sign-sensitive leg crossing zero, machine.h / inverter.h), the rest of the segment
-// is handed to CVODE, which locates the event with its root functions.
+// is handed to CVODE, which locates the event with its root functions. The machine's saturated
+// and iron-loss forms take the linearised exponential step instead of the Taylor series.
 #include "cvode_integrator.h"
 #include "plant_sim/plant.h"
 #include "plant_system.h"
@@ -32,6 +33,9 @@ class ExactIntegrator {
   // series' range); false, with the state untouched, when a sign-sensitive leg's current may
   // cross zero inside it.
   bool step(double tb, const double v0[2], double r_series);
+  // The same for the saturated and iron-loss forms: the exponential of the electrical equations
+  // linearised at the interval's start (linearised_step.cpp).
+  bool step_linearised(double tb, const double v0[2], double r_series);
 
   PlantSystem& system_;
   CvodeIntegrator& fallback_;

@@ -17,7 +17,8 @@
 //    psi_m a state: the air-gap voltage e = p psi_m = R_fe (i_s + i_r - i_m(psi_m)), p i_s =
 //    (v - Rs i_s - e) / Lls, p lam = -Rr i_r + j omega_r lam (plant_sim/README.md, "Model").
 // The saturated and iron-loss forms are nonlinear (saturation) or stiff (R_fe / Lls of the order
-// of 1e5..1e6 1/s): the plant integrates them with CVODE (linear() == false).
+// of 1e5..1e6 1/s): the exact method advances them by the exponential of their linearisation
+// (linearised_step.cpp; linear() == false), not by the Taylor series of linear_segment.h.
 #include <complex>
 
 #include "config/motor_params.h"
@@ -51,6 +52,8 @@ class Machine {
 
   Form form() const { return form_; }
   bool ideal() const { return form_ == Form::ideal; }
+  // The magnetising branch follows a curve psi_m(i_m) (the motor file's [saturation]).
+  bool saturates() const { return branch_.saturates(); }
 
   // Rs(t) [ohm] at the present winding temperature. A drift with t1 <= t0 is a step, taken at the
   // integration segment's midpoint `segment_mid` (so that it never falls inside a segment).
@@ -101,6 +104,7 @@ class Machine {
   void set_electrical_state(const std::complex<double> z[2], double* x) const;
 
   double l_sigma() const { return l_sigma_; }
+  double llr() const { return llr_; }  // rotor leakage inductance [H]
   double pole_pairs() const { return pole_pairs_; }
 
  private:

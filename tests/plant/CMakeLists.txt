@@ -24,3 +24,9 @@ add_executable(test_scenario_supply test_scenario_supply.cpp)
 target_link_libraries(test_scenario_supply PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 target_compile_definitions(test_scenario_supply PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_scenario_supply DISCOVERY_TIMEOUT 60)
+
+# The exact method on the saturated and iron-loss forms against tight CVODE (the zoo's motors).
+add_executable(test_exact_forms test_exact_forms.cpp)
+target_link_libraries(test_exact_forms PRIVATE afo_zoo GTest::gtest_main afo_warnings)
+target_compile_definitions(test_exact_forms PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_exact_forms DISCOVERY_TIMEOUT 60)
