@@ -23,11 +23,16 @@ namespace {
 // Largest change of the magnetising flux vector per piece of a saturating machine [Wb]: the
 // linearisation's error grows with the cube of it.
 constexpr double kMaxFluxStep = 5e-3;
-// Samples of the solution per piece: the midpoint and the end for Simpson's rule, more where a
-// sign-sensitive leg's current must be shown to keep its sign.
+// Samples of the solution per piece, an even number: at least the midpoint and the end for
+// Simpson's rule on the torque, 8 where a sign-sensitive leg's current must be shown to keep its
+// sign, and a spacing of at most kStiffSpacing / ||J|| (row-sum norm): the iron-loss form's fast
+// mode (r_fe / (Lls || Llr), up to 6e5 1/s) puts a transient of a few microseconds into the
+// torque after every switching edge, which a three-point rule over the interval misses (1e-2 A
+// and 4e-3 rad/s after 0.25 s of switching on modelica_18p5kw).
 constexpr int kPlainSamples = 2;
 constexpr int kSignSamples = 8;
-constexpr int kMaxSamples = kSignSamples;
+constexpr double kStiffSpacing = 0.5;
+constexpr int kMaxSamples = 256;
 
 constexpr int kElectricalIndex[6] = {kIAlpha, kIBeta, kLamAlpha, kLamBeta, kPsiMAlpha, kPsiMBeta};
 
@@ -181,12 +186,20 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
   bool sensitive = false;
   if (!sine)
     for (int k = 0; k < 3; ++k) sensitive = sensitive || s.inverter.sign_sensitive(k);
-  const int samples = sensitive ? kSignSamples : kPlainSamples;
+  double stiff_rate = 0.0;
+  for (int r = 0; r < n; ++r) {
+    double row = 0.0;
+    for (int c = 0; c < n; ++c) row += std::fabs(jac[r][c]);
+    stiff_rate = std::max(stiff_rate, row);
+  }
+  int samples = sensitive ? kSignSamples : kPlainSamples;
+  const double wanted = std::ceil(h * stiff_rate / kStiffSpacing);
+  if (wanted > samples) samples = std::min(kMaxSamples, 2 * static_cast<int>(std::ceil(0.5 * wanted)));
   const double delta = h / samples;
   const SmallMatrix e = matrix_exponential(a * delta);
   SmallVector xi = SmallVector::Zero(m);
   xi(ic) = 1.0;
-  SmallVector trajectory[kMaxSamples + 1];
+  static thread_local SmallVector trajectory[kMaxSamples + 1];
   trajectory[0] = xi;
   for (int k = 1; k <= samples; ++k) trajectory[k] = e * trajectory[k - 1];
 
@@ -195,7 +208,7 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
   // from the linearisation at the samples). Otherwise CVODE takes the interval and locates the
   // crossing.
   if (sensitive) {
-    double rate[kMaxSamples + 1][2];
+    static thread_local double rate[kMaxSamples + 1][2];
     for (int k = 0; k <= samples; ++k) {
       const SmallVector dxi = a.topRows(2) * trajectory[k];
       rate[k][0] = dxi(0);
@@ -218,21 +231,29 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
     std::copy(y, y + kStateSize, out);
     for (int r = 0; r < n; ++r) out[kElectricalIndex[r]] += trajectory[k](r);
   };
-  double x_mid[kStateSize], x_end[kStateSize];
-  state_at(samples / 2, x_mid);
-  state_at(samples, x_end);
 
-  // Mechanics, J d omega_m/dt = T_e - T_L - friction (3): Simpson's rule with the torque of the
-  // solution at the start, middle and end, the load at the speeds predicted for them.
-  const double omega_mid = omega0 + 0.5 * h * g0;
-  const double g_mid = mechanics.speed_derivative(
-      machine.torque(x_mid), mechanics.load_torque(t + 0.5 * h, omega_mid, s.segment_mid), omega_mid);
-  const double omega_end = omega0 + h * g_mid;
-  const double g_end = mechanics.speed_derivative(
-      machine.torque(x_end), mechanics.load_torque(t + h, omega_end, s.segment_mid), omega_end);
-  const double omega1 = omega0 + h / 6.0 * (g0 + 4.0 * g_mid + g_end);
+  // Mechanics, J d omega_m/dt = T_e - T_L - friction (3): composite Simpson's rule with the torque
+  // of the solution at the samples, the load and friction at the speeds of the least-squares line.
+  double x_k[kStateSize];
+  double omega_gain = 0.0, g_end_sample = g0;  // sum of the weighted p omega_m; p omega_m at h
+  for (int k = 0; k <= samples; ++k) {
+    const double tau = k * delta;
+    const double omega_k = k == 0 ? omega0 : omega_bar + omega_slope * (tau - 0.5 * h);
+    double g = g0;
+    if (k > 0) {
+      state_at(k, x_k);
+      g = mechanics.speed_derivative(machine.torque(x_k), mechanics.load_torque(t + tau, omega_k, s.segment_mid), omega_k);
+    }
+    const double weight = (k == 0 || k == samples) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+    omega_gain += weight * g;
+    if (k == samples) g_end_sample = g;
+  }
+  const double g_end = g_end_sample;
+  const double omega1 = omega0 + delta / 3.0 * omega_gain;
   const double omega_half = 0.5 * (omega0 + omega1) + h / 8.0 * (g0 - g_end);  // cubic Hermite midpoint
   const double theta1 = y[kThetaM] + h / 6.0 * (omega0 + 4.0 * omega_half + omega1);
+  double x_end[kStateSize];
+  state_at(samples, x_end);
 
   // Period averages of v and i: int i = h i0 + q_i; int v = h v0 - r_series int i (inverter) or
   // h v0 + q_v (sine supply).

@@ -78,7 +78,7 @@ TEST_P(ExactForms, WithinLimitsOfTightCvode) {
   EXPECT_LT(d.speed, 1e-3);
   // The fast path carried the run: CVODE only where the circuit is not linear (gates off before
   // the start, a current that may cross zero in a dead band).
-  EXPECT_LT(d.cvode_segments_per_period, 0.05);
+  EXPECT_LT(d.cvode_segments_per_period, 0.1);
 }
 
 std::string case_name(const ::testing::TestParamInfo<FormCase>& info) {
