@@ -23,16 +23,17 @@ namespace {
 // Largest change of the magnetising flux vector per piece of a saturating machine [Wb]: the
 // linearisation's error grows with the cube of it.
 constexpr double kMaxFluxStep = 5e-3;
-// Samples of the solution per piece, an even number: at least the midpoint and the end for
-// Simpson's rule on the torque, 8 where a sign-sensitive leg's current must be shown to keep its
-// sign, and a spacing of at most kStiffSpacing / ||J|| (row-sum norm): the iron-loss form's fast
-// mode (r_fe / (Lls || Llr), up to 6e5 1/s) puts a transient of a few microseconds into the
-// torque after every switching edge, which a three-point rule over the interval misses (1e-2 A
-// and 4e-3 rad/s after 0.25 s of switching on modelica_18p5kw).
+// Largest change of the rotor speed per piece [rad/s electrical]: the speed enters the
+// linearisation as its least-squares line at the start's state, whose error grows with the
+// acceleration times the piece (chapman_75kw at its current limit, 5e3 rad/s^2: 4.4e-4 A with
+// 100 us pieces, 1.7e-5 A with 25 us).
+constexpr double kMaxSpeedStep = 0.1;
+// Samples of the solution per piece, an even number: the midpoint and the end for Simpson's rule
+// on the torque's nonlinear remainder, 8 where a sign-sensitive leg's current must be shown to
+// keep its sign.
 constexpr int kPlainSamples = 2;
 constexpr int kSignSamples = 8;
-constexpr double kStiffSpacing = 0.5;
-constexpr int kMaxSamples = 256;
+constexpr int kMaxSamples = kSignSamples;
 
 constexpr int kElectricalIndex[6] = {kIAlpha, kIBeta, kLamAlpha, kLamBeta, kPsiMAlpha, kPsiMBeta};
 
@@ -76,12 +77,13 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
   // more than kMaxFluxStep (p psi_m is bounded by |p lam| + Llr |p i_s|... taken as |p w| Llr with
   // w = i_s + lam / Llr for the saturated form, p psi_m itself with iron loss).
   const double rest = tb - t;
-  double h = rest;
-  double pieces = 1.0;
+  const double g0 = mechanics.speed_derivative(machine.torque(y), mechanics.load_torque(t, omega0, s.segment_mid), omega0);
+  double pieces = std::max(1.0, std::ceil(rest * std::fabs(machine.pole_pairs() * g0) / kMaxSpeedStep));
+  double h = rest / pieces;
   if (machine.saturates()) {
     const double rate = n > 4 ? std::hypot(f0[4], f0[5])
                               : std::hypot(machine.llr() * f0[0] + f0[2], machine.llr() * f0[1] + f0[3]);
-    pieces = std::max(1.0, std::ceil(rest * rate / kMaxFluxStep));
+    pieces = std::max(pieces, std::ceil(rest * rate / kMaxFluxStep));
     h = rest / pieces;
   }
   rs = machine.rs_at(t + 0.5 * h, s.segment_mid) + r_series;  // Rs(t) frozen at the midpoint
@@ -89,7 +91,6 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
   // The rotor speed over the piece, omega0 + g0 tau + g0' tau^2 / 2 from the torque (3) and its
   // rate at the start (the rate by a central difference along p x), as its least-squares line
   // omega_bar + omega_slope (tau - h/2): omega_bar = omega0 + g0 h/2 + g0' h^2/6, omega_slope = g0 + g0' h/2.
-  const double g0 = mechanics.speed_derivative(machine.torque(y), mechanics.load_torque(t, omega0, s.segment_mid), omega0);
   double omega_bar = omega0, omega_slope = 0.0;
   if (!mechanics.held()) {
     double g0_rate = 0.0;
@@ -155,13 +156,13 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
     b[1][1] = g1v[1];
   }
 
-  // The augmented linear system xi = [d; r; q_i; q_v; tau; c], d = x - x0, r = v - v0 (sine
-  // supply), q_i = int (i - i0), q_v = int r, c = 1:
-  //   p d = J d + B r + f0 c + f_omega omega_slope (tau - h/2 c),  p r = W (r + v0 c),  p q_i = d_i,
+  // The augmented linear system xi = [d; r; q; q_v; tau; c], d = x - x0, r = v - v0 (sine
+  // supply), q = int d (its first two rows int (i - i0)), q_v = int r, c = 1:
+  //   p d = J d + B r + f0 c + f_omega omega_slope (tau - h/2 c),  p r = W (r + v0 c),  p q = d,
   //   p q_v = r,  p tau = c,  p c = 0,
   // W the supply's rotation omega_s [[0, -1], [1, 0]]. The speed's variation enters at the start's
   // state (its product with d is of second order).
-  const int nr = sine ? 2 : 0, iq = n + nr, iqv = iq + 2, itau = iqv + nr, ic = itau + 1, m = ic + 1;
+  const int nr = sine ? 2 : 0, iq = n + nr, iqv = iq + n, itau = iqv + nr, ic = itau + 1, m = ic + 1;
   SmallMatrix a = SmallMatrix::Zero(m, m);
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) a(r, c) = jac[r][c];
@@ -180,26 +181,17 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
     a(iqv, n) = 1.0;
     a(iqv + 1, n + 1) = 1.0;
   }
-  a(iq, 0) = 1.0;
-  a(iq + 1, 1) = 1.0;
+  for (int r = 0; r < n; ++r) a(iq + r, r) = 1.0;
 
   bool sensitive = false;
   if (!sine)
     for (int k = 0; k < 3; ++k) sensitive = sensitive || s.inverter.sign_sensitive(k);
-  double stiff_rate = 0.0;
-  for (int r = 0; r < n; ++r) {
-    double row = 0.0;
-    for (int c = 0; c < n; ++c) row += std::fabs(jac[r][c]);
-    stiff_rate = std::max(stiff_rate, row);
-  }
-  int samples = sensitive ? kSignSamples : kPlainSamples;
-  const double wanted = std::ceil(h * stiff_rate / kStiffSpacing);
-  if (wanted > samples) samples = std::min(kMaxSamples, 2 * static_cast<int>(std::ceil(0.5 * wanted)));
+  const int samples = sensitive ? kSignSamples : kPlainSamples;
   const double delta = h / samples;
   const SmallMatrix e = matrix_exponential(a * delta);
   SmallVector xi = SmallVector::Zero(m);
   xi(ic) = 1.0;
-  static thread_local SmallVector trajectory[kMaxSamples + 1];
+  SmallVector trajectory[kMaxSamples + 1];
   trajectory[0] = xi;
   for (int k = 1; k <= samples; ++k) trajectory[k] = e * trajectory[k - 1];
 
@@ -208,7 +200,7 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
   // from the linearisation at the samples). Otherwise CVODE takes the interval and locates the
   // crossing.
   if (sensitive) {
-    static thread_local double rate[kMaxSamples + 1][2];
+    double rate[kMaxSamples + 1][2];
     for (int k = 0; k <= samples; ++k) {
       const SmallVector dxi = a.topRows(2) * trajectory[k];
       rate[k][0] = dxi(0);
@@ -232,24 +224,49 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
     for (int r = 0; r < n; ++r) out[kElectricalIndex[r]] += trajectory[k](r);
   };
 
-  // Mechanics, J d omega_m/dt = T_e - T_L - friction (3): composite Simpson's rule with the torque
-  // of the solution at the samples, the load and friction at the speeds of the least-squares line.
-  double x_k[kStateSize];
-  double omega_gain = 0.0, g_end_sample = g0;  // sum of the weighted p omega_m; p omega_m at h
-  for (int k = 0; k <= samples; ++k) {
-    const double tau = k * delta;
-    const double omega_k = k == 0 ? omega0 : omega_bar + omega_slope * (tau - 0.5 * h);
-    double g = g0;
-    if (k > 0) {
-      state_at(k, x_k);
-      g = mechanics.speed_derivative(machine.torque(x_k), mechanics.load_torque(t + tau, omega_k, s.segment_mid), omega_k);
+  // Mechanics, J d omega_m/dt = T_e - T_L - friction (3). The torque is split into its value and
+  // gradient at the start, whose integral follows exactly from int d, and the remainder
+  // T(x0 + d) - T(x0) - grad T . d, of second order in d: the iron-loss form's fast mode puts a
+  // transient of a few microseconds into the torque after every switching edge, which a
+  // three-point rule over the interval would miss (1e-2 A and 4e-3 rad/s after 0.25 s of switching
+  // on modelica_18p5kw), but not into the remainder, which vanishes at the start. The remainder,
+  // the load and the friction (at the speeds of the least-squares line) by composite Simpson.
+  const double torque0 = machine.torque(y);
+  double grad[6];
+  {
+    double xg[kStateSize];
+    std::copy(y, y + kStateSize, xg);
+    for (int c = 0; c < n; ++c) {
+      const int idx = kElectricalIndex[c];
+      const double step = 1e-6 * std::max(std::hypot(y[kElectricalIndex[c & ~1]], y[kElectricalIndex[c | 1]]), 1e-3);
+      xg[idx] = y[idx] + step;
+      const double tp = machine.torque(xg);
+      xg[idx] = y[idx] - step;
+      const double tm = machine.torque(xg);
+      xg[idx] = y[idx];
+      grad[c] = (tp - tm) / (2.0 * step);
     }
-    const double weight = (k == 0 || k == samples) ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
-    omega_gain += weight * g;
-    if (k == samples) g_end_sample = g;
   }
-  const double g_end = g_end_sample;
-  const double omega1 = omega0 + delta / 3.0 * omega_gain;
+  const SmallVector& last = trajectory[samples];
+  double torque_integral = h * torque0;  // int T_e, exact in its linear part
+  for (int c = 0; c < n; ++c) torque_integral += grad[c] * last(iq + c);
+  const double inv_inertia = mechanics.speed_derivative(1.0, 0.0, 0.0);  // 1/J, 0 while held
+  double x_k[kStateSize];
+  double remainder = 0.0, g_end = g0;  // sum of the weighted remainders and p omega_m; p omega_m at h
+  for (int k = 1; k <= samples; ++k) {
+    const double tau = k * delta;
+    const double omega_k = omega_bar + omega_slope * (tau - 0.5 * h);
+    state_at(k, x_k);
+    const double torque_k = machine.torque(x_k);
+    double linear = torque0;
+    for (int c = 0; c < n; ++c) linear += grad[c] * trajectory[k](c);
+    const double g = mechanics.speed_derivative(torque_k, mechanics.load_torque(t + tau, omega_k, s.segment_mid), omega_k);
+    const double weight = k == samples ? 1.0 : (k % 2 == 1 ? 4.0 : 2.0);
+    remainder += weight * (g - inv_inertia * linear);
+    if (k == samples) g_end = g;
+  }
+  remainder += g0 - inv_inertia * torque0;
+  const double omega1 = omega0 + inv_inertia * torque_integral + delta / 3.0 * remainder;
   const double omega_half = 0.5 * (omega0 + omega1) + h / 8.0 * (g0 - g_end);  // cubic Hermite midpoint
   const double theta1 = y[kThetaM] + h / 6.0 * (omega0 + 4.0 * omega_half + omega1);
   double x_end[kStateSize];
@@ -257,7 +274,6 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
 
   // Period averages of v and i: int i = h i0 + q_i; int v = h v0 - r_series int i (inverter) or
   // h v0 + q_v (sine supply).
-  const SmallVector& last = trajectory[samples];
   const double qi[2] = {h * y[kIAlpha] + last(iq), h * y[kIBeta] + last(iq + 1)};
   double qv[2];
   for (int r = 0; r < 2; ++r) qv[r] = sine ? h * v[r] + last(iqv + r) : h * v0[r] - r_series * qi[r];

@@ -9,8 +9,8 @@
 
 namespace afo::plant {
 
-// Fixed-capacity matrices (no heap): the augmented electrical system has at most 14 rows.
-constexpr int kMaxAugmented = 14;
+// Fixed-capacity matrices (no heap): the augmented electrical system has at most 18 rows.
+constexpr int kMaxAugmented = 18;
 using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxAugmented, kMaxAugmented>;
 using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxAugmented, 1>;
 
