@@ -58,6 +58,10 @@ struct DriveState {
   T torque_ref;                  // [pu]
   T flux_ref;                    // [pu]
   num::Complex<T> i_ref;         // [pu, dq]
+  // i_ref through the current loop's designed response (a first-order lag of 1 / alpha_c +
+  // 1.5 h, docs/equations.md 8.1): the current a healthy machine carries now, which the
+  // open-phase rule compares the measurement with (protection/open_phase.h).
+  num::Complex<T> i_ref_delivered; // [pu, dq]
   num::Complex<T> i_dq;          // [pu]
   num::Complex<T> v_dq;          // [pu]
   num::Complex<T> i_ab;          // [pu]
@@ -145,6 +149,7 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.omega_s = T(0.0f);
   s.torque_ref = T(0.0f);
   s.i_ref = num::Complex<T>();
+  s.i_ref_delivered = num::Complex<T>();
   s.v_dq = num::Complex<T>();
   s.v_pending = num::Complex<T>();
   s.loss_pending = num::Complex<T>();
@@ -253,7 +258,14 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   }
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
-  if (protection::open_phase_check(p, s, unit)) return false;
+  // At the voltage limit with more than half of the voltage taken by the back-EMF (high speed,
+  // field weakening, a hard acceleration near base speed) the current loop cannot follow its
+  // reference at the designed response. s.v_mag_sq, s.clipped and s.omega_e are the last period's
+  // (|v| below 0.999 v_max compared as its square: no root in the ISR).
+  // (At low back-EMF a loop at its limit is what an open phase itself causes.)
+  const bool loop_limited = (s.clipped || !(s.v_mag_sq < v_max * v_max * T(0.998001f))) &&
+                            !(num::abs(s.omega_e) * lam < T(0.5f) * v_max);
+  if (protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
   // Indirect field orientation: slip from the torque current and the model flux.
   s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);
