@@ -1,10 +1,11 @@
-# The motor zoo (tools/zoo, afodrive-zoo): the standard scenario set on the paper's 250 W and a
-# 2.2 kW motor in both variants, and every injected fault of docs/reliability.md moved to the
-# 2.2 kW motor and detected within its documented time. The other zoo motors are not in CTest
-# yet: the 18.5 and 75 kW machines have iron loss, whose plant runs on CVODE at about 1x real
-# time (9-15 min per test), and the 7.5 kW and the krause 2.2 kW miss limits (docs/results.md,
-# "Motor zoo"). The whole zoo runs from one command (docs/results.md).
+# The motor zoo (tools/zoo, afodrive-zoo): the standard scenario set on three motors of motors/
+# (the paper's 250 W, a 2.2 kW and the largest, 75 kW) in both variants, and every injected
+# fault of docs/reliability.md moved to three zoo motors (the 2.2, 18.5 and 75 kW) and detected
+# within its documented time. CTest runs the 250 W and 2.2 kW cases only: the 18.5 and 75 kW
+# machines have iron loss, whose plant runs on CVODE at about 1x real time (9-15 min per case),
+# and the 75 kW cases do not pass yet (docs/results.md, "Motor zoo"); `test_zoo` runs them all
+# (docs/results.md gives the command). The whole zoo runs from one command (afodrive-zoo).
 add_executable(test_zoo test_zoo.cpp test_zoo_faults.cpp)
 target_link_libraries(test_zoo PRIVATE afo_zoo GTest::gtest_main afo_warnings)
 target_compile_definitions(test_zoo PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(test_zoo DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "zoo" TIMEOUT 900)
+gtest_discover_tests(test_zoo DISCOVERY_TIMEOUT 60 TEST_FILTER "-*chapman_75kw*:*modelica_18p5kw*" PROPERTIES LABELS "zoo" TIMEOUT 900)

@@ -1,5 +1,5 @@
-// The zoo's standard scenarios (tools/zoo/zoo.h) on two motors (tests/zoo/CMakeLists.txt says
-// why not more), ideal and realistic: no trip,
+// The zoo's standard scenarios (tools/zoo/zoo.h) on three motors (CTest runs two of them:
+// tests/zoo/CMakeLists.txt), ideal and realistic: no trip,
 // and the limits of docs/results.md ("Motor zoo") for the scenarios the present estimator meets
 // on every motor. The rated-load reversal's zero crossing and the field weakening of some
 // motors miss their limits (docs/results.md gives the figures); those rows are run and printed,
@@ -42,7 +42,7 @@ TEST_P(Zoo, StandardSetMeetsTheLimitsWithoutATrip) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Motors, Zoo, testing::Values("paper_250w", "generic_2p2kw"),
+INSTANTIATE_TEST_SUITE_P(Motors, Zoo, testing::Values("paper_250w", "generic_2p2kw", "chapman_75kw"),
                          [](const testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
 
 // The statistics see a defect: the same Fig. 14 case with the observer told a rotor resistance

@@ -1,5 +1,6 @@
-// Every injected fault of docs/reliability.md (scenarios/fault_*.toml), moved to a zoo motor
-// (tools/zoo/transplant.h; the 2.2 kW: tests/zoo/CMakeLists.txt says why not more), is detected with its
+// Every injected fault of docs/reliability.md (scenarios/fault_*.toml), moved to three zoo motors
+// (tools/zoo/transplant.h: the 2.2 kW, the 18.5 kW and the largest, 75 kW; CTest runs the 2.2 kW
+// only: tests/zoo/CMakeLists.txt), is detected with its
 // fault code within its documented time; the scenarios that must not trip do not.
 #include <gtest/gtest.h>
 
@@ -157,7 +158,7 @@ TEST_P(ZooFaults, EveryInjectedFaultIsFoundInItsTime) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Motors, ZooFaults, testing::Values("generic_2p2kw"),
+INSTANTIATE_TEST_SUITE_P(Motors, ZooFaults, testing::Values("generic_2p2kw", "modelica_18p5kw", "chapman_75kw"),
                          [](const testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
 
 }  // namespace
