@@ -1,4 +1,5 @@
-// The zoo's standard scenarios (tools/zoo/zoo.h) on three motors, ideal and realistic: no trip,
+// The zoo's standard scenarios (tools/zoo/zoo.h) on three motors (CTest runs two of them:
+// tests/zoo/CMakeLists.txt), ideal and realistic: no trip,
 // and the limits of docs/results.md ("Motor zoo") for the scenarios the present estimator meets
 // on every motor. The rated-load reversal's zero crossing and the field weakening of some
 // motors miss their limits (docs/results.md gives the figures); those rows are run and printed,
