@@ -43,6 +43,15 @@ bool keeps_sign(const TaylorSolution<kZ>& z, int k, int c) {
 
 }  // namespace
 
+IntegratorConfig exact_fallback_settings(const IntegratorConfig& configured, const Machine& machine) {
+  IntegratorConfig c = configured;
+  if (machine.ideal()) return c;
+  c.rtol = std::min(c.rtol, 1e-9);
+  c.atol_current = std::min(c.atol_current, 1e-10);
+  c.atol_flux = std::min(c.atol_flux, 1e-10);
+  return c;
+}
+
 bool ExactIntegrator::linear_circuit(double v0[2], double& r_series) const {
   if (system_.sine) {
     r_series = 0.0;

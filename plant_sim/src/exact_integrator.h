@@ -15,6 +15,13 @@
 
 namespace afo::plant {
 
+// The CVODE settings of the exact method's fallback: the configured ones, tightened to rtol 1e-9
+// and atol 1e-10 A / Wb on the saturated and iron-loss forms, whose fast path is accurate to
+// about 1e-5 A where the configured rtol 1e-7 lets the few intervals it hands to CVODE (a current
+// crossing zero in a dead band) err by 1e-4 A on a 350 A machine (chapman_75kw, switching with
+// 1 us dead time: 1.4e-4 A against 3.7e-5 A). The ideal form keeps the configured ones.
+IntegratorConfig exact_fallback_settings(const IntegratorConfig& configured, const Machine& machine);
+
 class ExactIntegrator {
  public:
   ExactIntegrator(PlantSystem& system, CvodeIntegrator& fallback, PlantStats& stats)

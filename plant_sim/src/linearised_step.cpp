@@ -23,11 +23,12 @@ namespace {
 // Largest change of the magnetising flux vector per piece of a saturating machine [Wb]: the
 // linearisation's error grows with the cube of it.
 constexpr double kMaxFluxStep = 5e-3;
-// Largest change of the rotor speed per piece [rad/s electrical]: the speed enters the
-// linearisation as its least-squares line at the start's state, whose error grows with the
-// acceleration times the piece (chapman_75kw at its current limit, 5e3 rad/s^2: 4.4e-4 A with
-// 100 us pieces, 1.7e-5 A with 25 us).
-constexpr double kMaxSpeedStep = 0.1;
+// Largest change of the rotor speed per piece [rad/s electrical]: the speed's variation enters
+// the linearisation at the start's state, and its product with the change of the rotor flux,
+// neglected, is systematic and integrated by the slow flux mode (chapman_75kw against CVODE rtol
+// 1e-9, averaged: 2.8e-4 A at 0.1 rad/s, 2.1e-5 A at 0.01; switching with dead time: 1.2e-4 A at
+// 0.01, 3.7e-5 A at 0.003).
+constexpr double kMaxSpeedStep = 0.003;
 // Samples of the solution per piece, an even number: the midpoint and the end for Simpson's rule
 // on the torque's nonlinear remainder, 8 where a sign-sensitive leg's current must be shown to
 // keep its sign.
@@ -113,87 +114,112 @@ bool ExactIntegrator::step_linearised(double tb, const double v0[2], double r_se
     omega_bar = omega0 + 0.5 * h * g0 + g0_rate * h * h / 6.0;
     omega_slope = g0 + 0.5 * g0_rate * h;
   }
-  // df/d omega_m at the start (f is linear in the speed: the rotor's j omega_r lam).
-  double f_omega[6] = {};
-  if (omega_slope != 0.0) {
-    const double d_omega = 1e-3 * std::max(std::fabs(omega_bar), 1.0);
-    double fp[6], fm[6];
-    x[kOmegaM] = omega_bar + d_omega;
-    electrical_rhs(machine, x, rs, v, n, fp);
-    x[kOmegaM] = omega_bar - d_omega;
-    electrical_rhs(machine, x, rs, v, n, fm);
-    for (int r = 0; r < n; ++r) f_omega[r] = (fp[r] - fm[r]) / (2.0 * d_omega);
-  }
-  x[kOmegaM] = omega_bar;
-  electrical_rhs(machine, x, rs, v, n, f0);
-
-  // J = df/dx by central differences (exact to rounding for the linear iron-loss form).
-  double jac[6][6];
-  for (int c = 0; c < n; ++c) {
-    const int idx = kElectricalIndex[c];
-    const double group = std::max(std::hypot(x[kElectricalIndex[c & ~1]], x[kElectricalIndex[c | 1]]), 1e-3);
-    const double dx = 1e-6 * group;
-    double fp[6], fm[6];
-    const double keep = x[idx];
-    x[idx] = keep + dx;
-    electrical_rhs(machine, x, rs, v, n, fp);
-    x[idx] = keep - dx;
-    electrical_rhs(machine, x, rs, v, n, fm);
-    x[idx] = keep;
-    for (int r = 0; r < n; ++r) jac[r][c] = (fp[r] - fm[r]) / (2.0 * dx);
-  }
-  // p x = L^-1 v dependence on a rotating supply voltage: B = df/dv at the start.
-  double b[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
-  if (sine) {
-    const StatorInductance l = machine.stator_inductance(x);
-    const double e0[2] = {1.0, 0.0}, e1[2] = {0.0, 1.0};
-    double g0v[2], g1v[2];
-    l.gain(e0, g0v);
-    l.gain(e1, g1v);
-    b[0][0] = g0v[0];
-    b[1][0] = g0v[1];
-    b[0][1] = g1v[0];
-    b[1][1] = g1v[1];
-  }
-
-  // The augmented linear system xi = [d; r; q; q_v; tau; c], d = x - x0, r = v - v0 (sine
-  // supply), q = int d (its first two rows int (i - i0)), q_v = int r, c = 1:
-  //   p d = J d + B r + f0 c + f_omega omega_slope (tau - h/2 c),  p r = W (r + v0 c),  p q = d,
-  //   p q_v = r,  p tau = c,  p c = 0,
-  // W the supply's rotation omega_s [[0, -1], [1, 0]]. The speed's variation enters at the start's
-  // state (its product with d is of second order).
+  // Two passes: the first with the speed line predicted from the start, the second with the line
+  // of the speed that the first pass's torque at the middle and the end gives (p omega_m
+  // quadratic through its values at 0, h/2, h): on the iron-loss form the torque's rate at the
+  // start is that of the fast mode's transient, not the piece's (chapman_75kw averaged: 2.8e-4 A
+  // with one pass against CVODE rtol 1e-9).
   const int nr = sine ? 2 : 0, iq = n + nr, iqv = iq + n, itau = iqv + nr, ic = itau + 1, m = ic + 1;
-  SmallMatrix a = SmallMatrix::Zero(m, m);
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) a(r, c) = jac[r][c];
-    a(r, ic) = f0[r] - 0.5 * h * omega_slope * f_omega[r];
-    a(r, itau) = omega_slope * f_omega[r];
-  }
-  a(itau, ic) = 1.0;
-  if (sine) {
-    const double ws = s.sine_supply.omega();
-    for (int r = 0; r < 2; ++r)
-      for (int c = 0; c < 2; ++c) a(r, n + c) = b[r][c];
-    a(n, n + 1) = -ws;
-    a(n + 1, n) = ws;
-    a(n, ic) = -ws * v[1];
-    a(n + 1, ic) = ws * v[0];
-    a(iqv, n) = 1.0;
-    a(iqv + 1, n + 1) = 1.0;
-  }
-  for (int r = 0; r < n; ++r) a(iq + r, r) = 1.0;
-
   bool sensitive = false;
   if (!sine)
     for (int k = 0; k < 3; ++k) sensitive = sensitive || s.inverter.sign_sensitive(k);
   const int samples = sensitive ? kSignSamples : kPlainSamples;
   const double delta = h / samples;
-  const SmallMatrix e = matrix_exponential(a * delta);
-  SmallVector xi = SmallVector::Zero(m);
-  xi(ic) = 1.0;
+  SmallMatrix a;
   SmallVector trajectory[kMaxSamples + 1];
-  trajectory[0] = xi;
-  for (int k = 1; k <= samples; ++k) trajectory[k] = e * trajectory[k - 1];
+  double f_omega[6], jac[6][6];
+  const int passes = mechanics.held() ? 1 : 2;
+  for (int pass = 0; pass < passes; ++pass) {
+    if (pass > 0) {  // the speed line from the first pass's torque
+      double xs[kStateSize];
+      const double tau_mid = 0.5 * h;
+      std::copy(y, y + kStateSize, xs);
+      for (int r = 0; r < n; ++r) xs[kElectricalIndex[r]] += trajectory[samples / 2](r);
+      const double om = omega_bar + omega_slope * (tau_mid - 0.5 * h);
+      const double gm = mechanics.speed_derivative(machine.torque(xs), mechanics.load_torque(t + tau_mid, om, s.segment_mid), om);
+      std::copy(y, y + kStateSize, xs);
+      for (int r = 0; r < n; ++r) xs[kElectricalIndex[r]] += trajectory[samples](r);
+      const double oe = omega_bar + omega_slope * 0.5 * h;
+      const double ge = mechanics.speed_derivative(machine.torque(xs), mechanics.load_torque(t + h, oe, s.segment_mid), oe);
+      // p omega_m = g0 + q1 tau + q2 tau^2; the least-squares line of its integral over [0, h].
+      const double q1 = (4.0 * gm - 3.0 * g0 - ge) / h, q2 = 2.0 * (g0 - 2.0 * gm + ge) / (h * h);
+      omega_bar = omega0 + g0 * h / 2.0 + q1 * h * h / 6.0 + q2 * h * h * h / 12.0;
+      omega_slope = g0 + q1 * h / 2.0 + 0.3 * q2 * h * h;
+    }
+    // df/d omega_m at the start (f is linear in the speed: the rotor's j omega_r lam).
+    f_omega[0] = f_omega[1] = f_omega[2] = f_omega[3] = f_omega[4] = f_omega[5] = 0.0;
+    if (omega_slope != 0.0) {
+      const double d_omega = 1e-3 * std::max(std::fabs(omega_bar), 1.0);
+      double fp[6], fm[6];
+      x[kOmegaM] = omega_bar + d_omega;
+      electrical_rhs(machine, x, rs, v, n, fp);
+      x[kOmegaM] = omega_bar - d_omega;
+      electrical_rhs(machine, x, rs, v, n, fm);
+      for (int r = 0; r < n; ++r) f_omega[r] = (fp[r] - fm[r]) / (2.0 * d_omega);
+    }
+    x[kOmegaM] = omega_bar;
+    electrical_rhs(machine, x, rs, v, n, f0);
+
+    // J = df/dx by central differences (exact to rounding for the linear iron-loss form).
+    for (int c = 0; c < n; ++c) {
+      const int idx = kElectricalIndex[c];
+      const double group = std::max(std::hypot(x[kElectricalIndex[c & ~1]], x[kElectricalIndex[c | 1]]), 1e-3);
+      const double dx = 1e-6 * group;
+      double fp[6], fm[6];
+      const double keep = x[idx];
+      x[idx] = keep + dx;
+      electrical_rhs(machine, x, rs, v, n, fp);
+      x[idx] = keep - dx;
+      electrical_rhs(machine, x, rs, v, n, fm);
+      x[idx] = keep;
+      for (int r = 0; r < n; ++r) jac[r][c] = (fp[r] - fm[r]) / (2.0 * dx);
+    }
+    // p x = L^-1 v dependence on a rotating supply voltage: B = df/dv at the start.
+    double b[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+    if (sine) {
+      const StatorInductance l = machine.stator_inductance(x);
+      const double e0[2] = {1.0, 0.0}, e1[2] = {0.0, 1.0};
+      double g0v[2], g1v[2];
+      l.gain(e0, g0v);
+      l.gain(e1, g1v);
+      b[0][0] = g0v[0];
+      b[1][0] = g0v[1];
+      b[0][1] = g1v[0];
+      b[1][1] = g1v[1];
+    }
+
+    // The augmented linear system xi = [d; r; q; q_v; tau; c], d = x - x0, r = v - v0 (sine
+    // supply), q = int d (its first two rows int (i - i0)), q_v = int r, c = 1:
+    //   p d = J d + B r + f0 c + f_omega omega_slope (tau - h/2 c),  p r = W (r + v0 c),  p q = d,
+    //   p q_v = r,  p tau = c,  p c = 0,
+    // W the supply's rotation omega_s [[0, -1], [1, 0]]. The speed's variation enters at the start's
+    // state (its product with d is of second order).
+    a = SmallMatrix::Zero(m, m);
+    for (int r = 0; r < n; ++r) {
+      for (int c = 0; c < n; ++c) a(r, c) = jac[r][c];
+      a(r, ic) = f0[r] - 0.5 * h * omega_slope * f_omega[r];
+      a(r, itau) = omega_slope * f_omega[r];
+    }
+    a(itau, ic) = 1.0;
+    if (sine) {
+      const double ws = s.sine_supply.omega();
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) a(r, n + c) = b[r][c];
+      a(n, n + 1) = -ws;
+      a(n + 1, n) = ws;
+      a(n, ic) = -ws * v[1];
+      a(n + 1, ic) = ws * v[0];
+      a(iqv, n) = 1.0;
+      a(iqv + 1, n + 1) = 1.0;
+    }
+    for (int r = 0; r < n; ++r) a(iq + r, r) = 1.0;
+
+    const SmallMatrix e = matrix_exponential(a * delta);
+    trajectory[0] = SmallVector::Zero(m);
+    trajectory[0](ic) = 1.0;
+    for (int k = 1; k <= samples; ++k) trajectory[k] = e * trajectory[k - 1];
+
+  }
 
   // A sign-sensitive leg's current must keep its sign over the piece: at every sample by more
   // than the change a sample spacing at the larger neighbouring rate can bring (the current's rate

@@ -76,7 +76,8 @@ struct Plant::Impl {
     if (method == Integrator::rk4) {
       rk4 = std::make_unique<Rk4Integrator>(sys, cfg.integrator.rk4_step, stats);
     } else {
-      cvode = std::make_unique<CvodeIntegrator>(sys, cfg.integrator, n, stats);
+      cvode = std::make_unique<CvodeIntegrator>(
+          sys, method == Integrator::exact ? exact_fallback_settings(cfg.integrator, sys.machine) : cfg.integrator, n, stats);
       if (method == Integrator::exact) exact = std::make_unique<ExactIntegrator>(sys, *cvode, stats);
     }
     begin_period();

@@ -86,18 +86,12 @@ std::string case_name(const ::testing::TestParamInfo<FormCase>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ZooMotors, ExactForms,
-                         ::testing::Values(FormCase{"modelica_18p5kw", afo::zoo::Variant::ideal},
-                                           FormCase{"motulator_2p2kw", afo::zoo::Variant::ideal},
-                                           FormCase{"motulator_2p2kw", afo::zoo::Variant::realistic}),
-                         case_name);
-
-// Short of the limits (plant_sim/README.md, "Integrator"): the iron-loss form with the switching
-// inverter (modelica_18p5kw 2.6e-4 A) and the 75 kW motor at its current limit (chapman_75kw
-// averaged 2.8e-4 A, switching 5.0e-3 A and 1.2e-3 rad/s). Run with --gtest_also_run_disabled_tests.
-INSTANTIATE_TEST_SUITE_P(DISABLED_ZooMotorsShortOfTheLimits, ExactForms,
                          ::testing::Values(FormCase{"chapman_75kw", afo::zoo::Variant::ideal},
                                            FormCase{"chapman_75kw", afo::zoo::Variant::realistic},
-                                           FormCase{"modelica_18p5kw", afo::zoo::Variant::realistic}),
+                                           FormCase{"modelica_18p5kw", afo::zoo::Variant::ideal},
+                                           FormCase{"modelica_18p5kw", afo::zoo::Variant::realistic},
+                                           FormCase{"motulator_2p2kw", afo::zoo::Variant::ideal},
+                                           FormCase{"motulator_2p2kw", afo::zoo::Variant::realistic}),
                          case_name);
 
 }  // namespace
