@@ -68,7 +68,9 @@ int main(int argc, char** argv) {
   CLI::App app{"afodrive-bench: host closed-loop simulation speed"};
   std::string scenario_path = std::string(AFO_SOURCE_DIR) + "/scenarios/default.toml";
   int repeats = 3;
+  double duration = 0.0;
   app.add_option("--scenario", scenario_path, "scenario to time");
+  app.add_option("--duration", duration, "simulated seconds of every case [s] (default: the cases' own)");
   app.add_option("--repeats", repeats, "best of N runs");
   CLI11_PARSE(app, argc, argv);
   const afo::host::Scenario base = afo::host::load_scenario(scenario_path);
@@ -85,7 +87,11 @@ int main(int argc, char** argv) {
     std::printf("\n");
     return f;
   };
-  const std::vector<afo::bench::BenchCase> cases = afo::bench::bench_cases(base);
+  std::vector<afo::bench::BenchCase> cases = afo::bench::bench_cases(base);
+  if (duration > 0.0)
+    for (auto& c : cases) c.scenario.duration = duration;
+  // RK4 at 25 us is unstable on the iron-loss form's fast mode (up to 6e5 1/s).
+  const bool stiff_motor = base.plant.motor.iron_loss.has_value();
   for (const auto& c : cases) {
     const bool averaged = c.scenario.plant.inverter.model == afo::plant::InverterModel::averaged;
     const Figure before = row(c.name + (averaged ? ", CVODE rtol 1e-4 (before)" : ", CVODE rtol 1e-6 (before)"),
@@ -98,7 +104,7 @@ int main(int argc, char** argv) {
       std::printf("  target >= %.0fx real time: wall %.1fx %s, CPU %.1fx %s; %.1fx the CVODE path of this run\n", target,
                   exact.realtime, exact.realtime >= target ? "met" : "NOT met", exact.realtime_cpu,
                   exact.realtime_cpu >= target ? "met" : "NOT met", exact.realtime_cpu / before.realtime_cpu);
-    if (averaged) {
+    if (averaged && !stiff_motor) {
       afo::host::Scenario rk = c.scenario;
       rk.plant.integrator.method = afo::plant::Integrator::rk4;
       rk.plant.integrator.rk4_step = 25e-6;
