@@ -97,15 +97,19 @@ double saturated_no_load_current(const afo::cfg::MotorParams& m, double w, doubl
   return 0.5 * (lo + hi);
 }
 
-TEST(Saturation, NoLoadCurrentFollowsTheCurve) {
+// The no-load current at rated voltage, by the given integrator (CVODE rtol 1e-9, or the exact
+// method's linearised step with its defaults).
+void expect_no_load_current_on_the_curve(Integrator method) {
   const afo::cfg::MotorParams motor = afo::cfg::load_motor_file(motor_path("motulator_2p2kw.toml"));
   ASSERT_TRUE(motor.saturation);
   const double f = motor.rated_frequency, w = 2.0 * kPi * f;
   const double v = std::sqrt(2.0 / 3.0) * motor.rated_voltage_ll_rms;
   PlantConfig cfg = sine_config(motor, motor.rated_voltage_ll_rms, f);
-  cfg.integrator.method = Integrator::cvode;
-  cfg.integrator.rtol = 1e-9;
-  cfg.integrator.atol_current = cfg.integrator.atol_flux = 1e-10;
+  cfg.integrator.method = method;
+  if (method == Integrator::cvode) {
+    cfg.integrator.rtol = 1e-9;
+    cfg.integrator.atol_current = cfg.integrator.atol_flux = 1e-10;
+  }
   Plant p(cfg);
   // Start on the circuit's no-load point (i_s along the supply lagging by the circuit's angle),
   // the speed held synchronous: only the small transient of the start remains.
@@ -129,13 +133,20 @@ TEST(Saturation, NoLoadCurrentFollowsTheCurve) {
   linear.ls = motor.ls - motor.lm + linear.lm;
   linear.lr = motor.lr - motor.lm + linear.lm;
   const double i_linear = std::abs(equivalent_circuit(linear, 0.0, w, v).i_s);
-  std::printf("no load, rated voltage: |i| %.6f A peak, curve i_m(psi_m = %.6f Wb) %.6f A (%+.2e), circuit %.6f A; "
+  std::printf("%s: no load, rated voltage: |i| %.6f A peak, curve i_m(psi_m = %.6f Wb) %.6f A (%+.2e), circuit %.6f A; "
               "unsaturated lm %.6f H: %.6f A\n",
-              i_meas, psi_m, i_curve, i_meas / i_curve - 1.0, i0, linear.lm, i_linear);
+              method == Integrator::cvode ? "CVODE" : "exact", i_meas, psi_m, i_curve, i_meas / i_curve - 1.0, i0,
+              linear.lm, i_linear);
   EXPECT_LT(rel(i_meas, i_curve), 0.01);
   EXPECT_LT(rel(i_meas, i0), 1e-4);
   EXPECT_GT(i_meas, 1.2 * i_linear);  // saturated: more current than the unsaturated lm draws
+  if (method == Integrator::exact) {
+    EXPECT_EQ(p.stats().cvode_segments, 0u) << "the fast path carried the run";
+  }
 }
+
+TEST(Saturation, NoLoadCurrentFollowsTheCurve) { expect_no_load_current_on_the_curve(Integrator::cvode); }
+TEST(Saturation, NoLoadCurrentFollowsTheCurveOnTheFastPath) { expect_no_load_current_on_the_curve(Integrator::exact); }
 
 // Gates off on a spinning saturated machine: the legs float through the diodes with the 2x2
 // transient inductance (a leg's current held at zero by its terminal potential), the currents
