@@ -26,7 +26,9 @@ target_compile_definitions(test_scenario_supply PRIVATE AFO_SOURCE_DIR="${CMAKE_
 gtest_discover_tests(test_scenario_supply DISCOVERY_TIMEOUT 60)
 
 # The exact method on the saturated and iron-loss forms against tight CVODE (the zoo's motors).
+# Label "slow" (the sanitizer preset excludes it): the CVODE rtol 1e-9 replays of the stiff
+# iron-loss form take 10-30 s each in release.
 add_executable(test_exact_forms test_exact_forms.cpp)
 target_link_libraries(test_exact_forms PRIVATE afo_zoo GTest::gtest_main afo_warnings)
 target_compile_definitions(test_exact_forms PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(test_exact_forms DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_exact_forms DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" TIMEOUT 600)
