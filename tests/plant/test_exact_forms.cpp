@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ostream>
 #include <string>
 
 #include "../common/scratch_dir.h"
@@ -27,6 +28,7 @@ struct FormCase {
   const char* motor;
   afo::zoo::Variant variant;
 };
+void PrintTo(const FormCase& c, std::ostream* os) { *os << c.motor << ", " << afo::zoo::variant_name(c.variant); }
 
 // The zoo's Fig. 12 case of the motor (its drive design, sensors and inverter), with a shorter
 // magnetising and a compact profile: +10 % rated speed, reversal to -10 %, and a load step from
