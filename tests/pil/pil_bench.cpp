@@ -20,6 +20,11 @@
 #include "pil_util.h"
 
 namespace {
+// The slow-task period of the scenario's drive (control.speed_decimation), in ISRs.
+int load_scenario_slots(const std::string& scenario) {
+  const int n = afo::host::load_scenario(scenario).drive.control.speed_decimation;
+  return n > 0 ? n : 1;
+}
 const char* state_label(int32_t id) {
   switch (id) {
     case afo::fw::kStateIdle: return "idle";
@@ -90,6 +95,33 @@ int main(int argc, char** argv) {
   for (const auto& [id, a] : by_state)
     std::printf("    %-12s %8zu %10.0f %10.0f\n", state_label(id), a.n, a.sum / static_cast<double>(a.n), a.worst);
   std::printf("    %-12s %8zu %10.0f %10.0f   (budget: 2000 per sensorless step)\n", "all", all.n, all.sum / static_cast<double>(all.n), all.worst);
+  // The running ISRs by slow-task slot (firmware/drive.h, SlowTask: the slot counter runs through
+  // 0 .. N - 1 in every ISR and restarts, next ISR slot 1, when the control is reset on entering
+  // magnetising), so that the staggering of the slow tasks shows.
+  const int n_slots = load_scenario_slots(scenario);
+  if (n_slots > 1) {
+    std::vector<Acc> slots(static_cast<size_t>(n_slots));
+    int counter = 0;
+    int32_t previous = -1;
+    for (const auto& o : r.outputs) {
+      const int slot = counter + 1 >= n_slots ? 0 : counter + 1;
+      counter = slot;
+      if (o.state_id == afo::fw::kStateMagnetising && previous != afo::fw::kStateMagnetising) counter = 0;
+      previous = o.state_id;
+      if (o.state_id != afo::fw::kStateRunning) continue;
+      const double i = afo::pil_test::instructions(o.cost_ticks, r);
+      Acc& a = slots[static_cast<size_t>(slot)];
+      a.sum += i;
+      a.worst = std::max(a.worst, i);
+      ++a.n;
+    }
+    std::printf("  running ISRs by slow-task slot (speed_decimation %d):\n    %-14s %8s %10s %10s\n", n_slots, "slot",
+                "ISRs", "mean", "worst");
+    static const char* const kTasks[] = {"speed, stall", "limits", "Rs law", "bal., open ph."};
+    for (int k = 0; k < n_slots; ++k)
+      std::printf("    %d %-12s %8zu %10.0f %10.0f\n", k, k < 4 ? kTasks[k] : "", slots[k].n,
+                  slots[k].n ? slots[k].sum / static_cast<double>(slots[k].n) : 0.0, slots[k].worst);
+  }
   // The targets on the heaviest paper scenario (docs/performance.md, section 6), over the running
   // ISRs: float at most 1000 mean and 1150 worst, Q format at most 2500 mean.
   if (std::filesystem::path(scenario).filename() == "paper_fig12_reversal_3.toml" && by_state.count(afo::fw::kStateRunning)) {

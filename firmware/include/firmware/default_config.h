@@ -39,6 +39,20 @@ const float kRsAdaptationSlowdown = 20.0f;
 // Quasi-steady operation: the dynamic torque J |d omega/dt| below this fraction of the rated
 // torque (0.93 %: 20 rad/s^2 on the paper motor, where the Rs gate was validated).
 const float kQuasiSteadyTorqueFraction = 0.009333f;
+// The slow tasks (firmware/drive.h: speed loop, stall check, flux reference and limits, Rs law,
+// current balance) run every N ISRs, N h per step (docs/equations.md 8.9): N is the largest that
+// keeps the fastest of them, the low-speed speed loop's double pole a_low, at most 0.05 rad per
+// step (N h a_low <= 0.05: the hold's delay N h / 2 costs 1.4 degrees of phase at its crossover
+// 2 a_low), and at most kSlowTaskMaxDivisor. At 10 kHz on every motor (a_low = Kp n / 7.2 =
+// 121 rad/s) N = 4: 2.5 kHz.
+const float kSlowTaskStepAngle = 0.05f;
+const int16_t kSlowTaskMaxDivisor = 8;
+inline int16_t slow_task_divisor(float pwm_frequency, float fastest_slow_pole) {
+  const float n = kSlowTaskStepAngle * pwm_frequency / num::max_of(fastest_slow_pole, 1.0f);
+  if (!(n >= 2.0f)) return 1;
+  if (!(n < static_cast<float>(kSlowTaskMaxDivisor))) return kSlowTaskMaxDivisor;
+  return static_cast<int16_t>(n);
+}
 inline float quasi_steady_accel(const MotorConfig& m) {
   return kQuasiSteadyTorqueFraction * m.rated_torque / m.inertia;
 }
@@ -62,7 +76,6 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   ControlDesign& ctl = c.control;
   ctl.current_bandwidth = 6.28318531f * 250.0f;  // 250 Hz
   ctl.speed_bandwidth = 20.0f;
-  ctl.speed_decimation = 1;
   ctl.torque_limit = 2.0f * m.rated_torque;
   ctl.max_accel = 0.0f;
   ctl.magnetise_time = num::max_of(0.1f, 8.0f * t_r);
@@ -92,6 +105,8 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   ctl.speed_bandwidth_low_speed = default_rules::kSpeedAdaptationLoopGain / default_rules::kLowSpeedLoopSeparation;
   ctl.low_speed_limit = 20.0f;
   ctl.low_speed_blend = 20.0f;
+  ctl.speed_decimation = default_rules::slow_task_divisor(
+      board.pwm_frequency, num::max_of(ctl.speed_bandwidth_low_speed, ctl.speed_bandwidth));
 
   // Estimator (docs/equations.md sections 4-7): the stabilised gain (7.3) with the low-speed
   // speed-loop bandwidth above holds Fig. 11's zero-speed equilibrium under a 20 % Rs error.

@@ -48,7 +48,7 @@ struct DriveState {
   int32_t offset[3];             // calibrated zero-current codes (16-bit converters: up to 65535)
   T offset_fine[3];              // the calibration's remainder below one code [pu], in [0, 1) count
   bool calibrated;
-  int16_t speed_divider;
+  int16_t speed_divider;         // slow-task slot of this ISR, 0 .. speed_decimation - 1 (SlowTask)
   // control
   T theta_e;                     // field angle at this sample [rad]
   T theta_slip;                  // sensored: slip angle added to the rotor angle [rad]
@@ -73,6 +73,10 @@ struct DriveState {
   T iq_current_max;
   T iq_current_max_id;
   bool iq_current_max_valid;
+  // The references' limits, held between their slow-task slots (kSlowTaskLimits).
+  T id_ref_flux;                 // i_d* of the flux reference, within the current limit [pu]
+  T iq_motoring;                 // |i_q| the voltage allows, motoring and generating [pu]
+  T iq_generating;
   T speed_ref;                   // [pu]
   bool clipped;
   ctl::CurrentControllerState<T> current;
@@ -110,7 +114,8 @@ struct DriveState {
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
         theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
         torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag_sq(T(0.0f)), iq_current_max(T(0.0f)),
-        iq_current_max_id(T(0.0f)), iq_current_max_valid(false), speed_ref(T(0.0f)), clipped(false),
+        iq_current_max_id(T(0.0f)), iq_current_max_valid(false), id_ref_flux(T(0.0f)), iq_motoring(T(0.0f)),
+        iq_generating(T(0.0f)), speed_ref(T(0.0f)), clipped(false),
         stall_last_speed(T(0.0f)), stall_accel(T(0.0f)), stall_count(0), current_sum_count(0), fault_channel(-1),
         rs_clamp_count(0), isr_ticks(0u), isr_ticks_max(0u), overrun_ticks(0u), snapshot_head(0), snapshot_count(0) {
     for (int k = 0; k < 3; ++k) {
@@ -132,7 +137,24 @@ struct DriveState {
   }
 };
 
+// The slow tasks (SlowTask, firmware/drive_params.h): loops that do not need the PWM rate run once
+// every p.speed_decimation ISRs (the slow-task period N h, docs/equations.md 8.9), each in its own
+// slot of that period (DriveParams::slow_task_slot), so that the longest ISR carries one of them,
+// not all. Their gains are designed for N h (make_drive_params). N = 1: all of them in every ISR.
+
 namespace detail {
+
+// The slot of this ISR: the counter runs through 0 .. N - 1 in every state.
+template <typename T>
+inline int16_t advance_slot(const DriveParams<T>& p, DriveState<T>& s) {
+  const int16_t next = static_cast<int16_t>(s.speed_divider + 1);
+  s.speed_divider = next >= p.speed_decimation ? static_cast<int16_t>(0) : next;
+  return s.speed_divider;
+}
+template <typename T>
+inline bool slow_task_runs(const DriveParams<T>& p, int16_t slot, SlowTask task) {
+  return slot == p.slow_task_slot[task];
+}
 
 template <typename T>
 inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
@@ -153,7 +175,12 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.v_dq = num::Complex<T>();
   s.v_pending = num::Complex<T>();
   s.loss_pending = num::Complex<T>();
+  // The next ISR is slot 1, the limits' (with N >= 2): the references are formed before their
+  // first use.
   s.speed_divider = 0;
+  s.id_ref_flux = T(0.0f);
+  s.iq_motoring = T(0.0f);
+  s.iq_generating = T(0.0f);
   s.stall_last_speed = T(0.0f);
   s.stall_accel = T(0.0f);
   s.stall_count = 0;
@@ -164,7 +191,7 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
 // product's est::ProductLaws in the firmware); returns false if it tripped.
 template <typename T, class Laws>
 inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T>& s, uint32_t encoder,
-                         const DriveCommand& cmd, bool magnetising) {
+                         const DriveCommand& cmd, bool magnetising, int16_t slot) {
   const T zero = T(0.0f);
   // Speed and angle feedback. The observer runs in every closed-loop mode (its estimate is the
   // feedback only in sensorless mode), fed with the voltage applied over [k, k+1].
@@ -195,6 +222,7 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // cent low and the rotor turning; none with this rule.)
   oin.adapt_speed = !magnetising || p.mode != kModeSensorless;
   oin.adapt_rs = cmd.rs_adaptation && !magnetising;
+  oin.rs_step = slow_task_runs(p, slot, kSlowTaskRs);
   est::observer_step_with(laws, p.observer, s.observer, oin);
   if (protection::estimator_check(s)) return false;
   if (protection::rs_clamp_check(p, s, oin.adapt_rs)) return false;
@@ -214,27 +242,32 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   const T lam = num::max_of(s.flux_model.lam_r, p.flux_model.min_flux);
 
   // References. Above base speed the flux and the torque current are bounded by the voltage
-  // the inverter can give (control/voltage_limit.h).
+  // the inverter can give (control/voltage_limit.h). The flux reference and the limits are slow
+  // (the 2 ms frequency filter, the flux trim's 2.5 / T_r, the rotor flux that follows with T_r):
+  // a slow task.
   const T v_max = ctl::voltage_limit(p.modulator, s.vdc);
-  const ctl::VoltageLimits<T> vl = ctl::voltage_limits(p.voltage_limit, s.voltage_limit, s.omega_e, v_max);
-  // |v| of the last command for the flux trim. The trim (<= 0) can only move while it is below zero
-  // or the voltage is beyond the margin; otherwise it stays at zero for any |v| inside the margin,
-  // so the root (a Q-format one costs about 200 instructions) is taken only then.
-  const T v_margin = p.flux_ref.voltage_margin * v_max;
-  const T v_mag = s.flux_ref_state.trim < zero || !(s.v_mag_sq < v_margin * v_margin) ? num::sqrt(s.v_mag_sq) : zero;
-  s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, v_mag, v_max, vl.flux_floor);
-  T id_ref = num::div(s.flux_ref, p.flux_model.lm_pu);
-  id_ref = num::min_of(id_ref, p.max_current);
-  // The torque current the current limit leaves, sqrt(I_max^2 - i_d*^2): i_d* changes only with
-  // the flux reference (field weakening), so the root is cached with the i_d* it belongs to.
-  if (!s.iq_current_max_valid || !(s.iq_current_max_id == id_ref)) {
-    s.iq_current_max = num::sqrt(num::max_of(p.max_current * p.max_current - id_ref * id_ref, zero));
-    s.iq_current_max_id = id_ref;
-    s.iq_current_max_valid = true;
+  if (slow_task_runs(p, slot, kSlowTaskLimits)) {
+    const ctl::VoltageLimits<T> vl = ctl::voltage_limits(p.voltage_limit, s.voltage_limit, s.omega_e, v_max);
+    // |v| of the last command for the flux trim. The trim (<= 0) can only move while it is below
+    // zero or the voltage is beyond the margin; otherwise it stays at zero for any |v| inside the
+    // margin, so the root (a Q-format one costs about 200 instructions) is taken only then.
+    const T v_margin = p.flux_ref.voltage_margin * v_max;
+    const T v_mag = s.flux_ref_state.trim < zero || !(s.v_mag_sq < v_margin * v_margin) ? num::sqrt(s.v_mag_sq) : zero;
+    s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, v_mag, v_max, vl.flux_floor);
+    const T id_flux = num::min_of(num::div(s.flux_ref, p.flux_model.lm_pu), p.max_current);
+    // The torque current the current limit leaves, sqrt(I_max^2 - i_d*^2): i_d* changes only with
+    // the flux reference (field weakening), so the root is cached with the i_d* it belongs to.
+    if (!s.iq_current_max_valid || !(s.iq_current_max_id == id_flux)) {
+      s.iq_current_max = num::sqrt(num::max_of(p.max_current * p.max_current - id_flux * id_flux, zero));
+      s.iq_current_max_id = id_flux;
+      s.iq_current_max_valid = true;
+    }
+    s.id_ref_flux = id_flux;
+    ctl::voltage_limited_iq(p.voltage_limit, vl, id_flux, s.iq_current_max, s.iq_motoring, s.iq_generating);
   }
+  T id_ref = s.id_ref_flux;
   const T iq_current_max = s.iq_current_max;
-  T iq_motoring = iq_current_max, iq_generating = iq_current_max;
-  ctl::voltage_limited_iq(p.voltage_limit, vl, id_ref, iq_current_max, iq_motoring, iq_generating);
+  const T iq_motoring = s.iq_motoring, iq_generating = s.iq_generating;
   // Positive i_q motors at positive stator frequency.
   const bool forward = !(s.omega_e < zero);
   const T iq_hi = forward ? iq_motoring : iq_generating;
@@ -244,8 +277,7 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
     id_ref = T(cmd.id_ref / p.base.current);
     iq_ref = T(cmd.iq_ref / p.base.current);
   } else if (!magnetising) {
-    if (++s.speed_divider >= p.speed_decimation) {
-      s.speed_divider = 0;
+    if (slow_task_runs(p, slot, kSlowTaskSpeed)) {
       s.speed_ref = T(cmd.speed_ref / p.base.mech_speed);
       const T k_t = p.torque_per_current_flux * lam;
       const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
@@ -265,7 +297,8 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // (At low back-EMF a loop at its limit is what an open phase itself causes.)
   const bool loop_limited = (s.clipped || !(s.v_mag_sq < v_max * v_max * T(0.998001f))) &&
                             !(num::abs(s.omega_e) * lam < T(0.5f) * v_max);
-  if (protection::open_phase_check(p, s, unit, loop_limited)) return false;
+  // The open-phase rule counts 3 ms of samples: a slow task, its counts and filter for N h.
+  if (slow_task_runs(p, slot, kSlowTaskOpenPhase) && protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
   // Indirect field orientation: slip from the torque current and the model flux.
   s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);
@@ -325,6 +358,7 @@ template <typename T, class Laws>
 inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveState<T>& s, const hal::AdcFrame& adc,
                             uint32_t encoder, const DriveCommand& command, hal::PwmCommand& pwm) {
   ++s.counter;
+  const int16_t slot = detail::advance_slot(p, s);
   // Measurements in per unit.
   T i_phase[3];
   for (int k = 0; k < 3; ++k) {
@@ -336,7 +370,8 @@ inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveStat
   // Current-sensor gain mismatch (control/current_balance.h): learnt while the drive runs (the
   // current vector rotates), applied to the vector the control and the estimator use; the
   // protection keeps the raw phase currents.
-  if (s.id == kStateRunning) ctl::current_balance_update(p.current_balance, s.current_balance, i_phase, s.i_ab);
+  if (s.id == kStateRunning && detail::slow_task_runs(p, slot, kSlowTaskBalance))
+    ctl::current_balance_update(p.current_balance, s.current_balance, i_phase, s.i_ab);
   s.i_ab = ctl::current_balance_correct(p.current_balance, s.current_balance, s.i_ab);
   for (int k = 0; k < 3; ++k) s.i_phase[k] = i_phase[k];
   protection::track_codes(s, adc);
@@ -396,7 +431,7 @@ inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveStat
         enable = true;
         break;
       }
-      if (detail::control_step(laws, p, s, encoder, cmd, s.id == kStateMagnetising)) {
+      if (detail::control_step(laws, p, s, encoder, cmd, s.id == kStateMagnetising, slot)) {
         enable = true;
         if (s.id == kStateMagnetising && s.counter >= p.magnetise_steps) {
           s.id = kStateRunning;

@@ -20,6 +20,20 @@
 namespace afo {
 namespace fw {
 
+// The slow tasks (firmware/drive.h, docs/equations.md 8.9), each run once per slow-task period in
+// its own slot.
+enum SlowTask {
+  kSlowTaskSpeed = 0,      // speed PI and stall check
+  kSlowTaskLimits = 1,     // flux reference with field weakening, voltage and current limits of i_q
+  kSlowTaskRs = 2,         // the observer's Rs law
+  kSlowTaskBalance = 3,    // current-sensor gain mismatch
+  kSlowTaskOpenPhase = 4,  // the open-phase rule (protection/open_phase.h)
+  kSlowTaskCount = 5
+};
+// The slot of each task in a period of kSlowTaskSlots ISRs; with N below it, slot mod N. The open-phase
+// rule shares the slot of the current balance, the lightest.
+const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 3, 3};
+
 template <typename T>
 struct DriveParams {
   ControlMode mode;
@@ -32,7 +46,8 @@ struct DriveParams {
   uint16_t pwm_period_counts;
   int16_t calibration_samples;
   int32_t magnetise_steps;
-  int16_t speed_decimation;
+  int16_t speed_decimation;    // slow-task period in ISRs, N (firmware/drive.h, SlowTask)
+  int16_t slow_task_slot[kSlowTaskCount];  // kSlowTaskSlot mod N
   // blocks
   ctl::CurrentControllerParams<T> current;
   ctl::SpeedControllerParams<T> speed;
@@ -63,8 +78,8 @@ struct DriveParams {
   T stall_filter;              // h_speed / tau
   int32_t stall_steps;         // speed-loop steps
   T open_phase_current;        // [pu]
-  T open_phase_filter;         // h / (1 / alpha_c + 1.5 h): the current loop's response per step
-  int32_t open_phase_steps;    // informative samples, 0 = off
+  T open_phase_filter;         // N h / (1 / alpha_c + 1.5 h): the current loop's response per slow-task period
+  int32_t open_phase_steps;    // informative samples (one per slow-task period), 0 = off
   T current_sum_max;           // [pu]
   T current_sum_rel;           // fraction of the largest phase current added to the threshold
   int32_t current_sum_steps;   // ISR periods, 0 = off
@@ -122,6 +137,11 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.calibration_samples = c.board.calibration_samples;
   p.magnetise_steps = static_cast<int32_t>(c.control.magnetise_time / h);
   p.speed_decimation = c.control.speed_decimation > 0 ? c.control.speed_decimation : 1;
+  // The slow tasks (speed loop, stall check, flux reference and limits, Rs law, current balance)
+  // run once per slow-task period N h (docs/equations.md 8.9): their gains per step are for it.
+  const float h_slow = h * static_cast<float>(p.speed_decimation);
+  for (int16_t k = 0; k < kSlowTaskCount; ++k)
+    p.slow_task_slot[k] = static_cast<int16_t>(kSlowTaskSlot[k] % p.speed_decimation);
 
   // Current loop: IMC design kp = a L_sigma, ki = a R_sigma (docs/equations.md). The loop has a
   // delay of 1.5 h (one period of computation, half a period of PWM averaging), which turns the
@@ -137,7 +157,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
 
   // Speed loop: double pole at -alpha_s for J s^2 + kp s + ki (docs/equations.md), in per unit:
   // torque T_b per mechanical speed omega_b/p_p.
-  const float h_speed = h * static_cast<float>(p.speed_decimation);
+  const float h_speed = h_slow;
   p.speed.pi = speed_pi_gains<T>(c.control.speed_bandwidth, m, b, h_speed);
   const float a_low = c.control.speed_bandwidth_low_speed;
   p.speed.scheduled = a_low > 0.0f && c.control.low_speed_blend > 0.0f;
@@ -171,7 +191,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   // field weakening designed at half the rated torque, let generic_2p2kw cycle 140..151 rad/s at
   // rated load and speed; 0.82 / T_r stopped that but left the 18.5 and 75 kW motors 14..20 rad/s
   // short at 1.5 x rated speed.
-  p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h);
+  p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h_slow);
   p.flux_ref.omega_fw = T(w_lo / b.speed);
 
   const float l_to_pu = b.current / b.flux;
@@ -180,7 +200,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.voltage_limit.lm_over_ls = T(m.lm / m.ls);
   p.voltage_limit.rs = T(m.rs * z_to_pu);
   p.voltage_limit.min_speed = T(0.05f);
-  p.voltage_limit.filter = T(h / 2.0e-3f);  // 2 ms
+  p.voltage_limit.filter = T(h_slow / 2.0e-3f);  // 2 ms
 
   p.modulator.dead_time_fraction = T(c.board.dead_time * c.board.pwm_frequency);
   p.modulator.device_drop = T(c.board.device_drop / b.voltage);
@@ -191,8 +211,8 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   {
     const float tau = p.current_balance.enabled ? c.control.current_balance_time : 1.0f;
     const float scale = static_cast<float>(ctl::kCurrentBalanceScale);
-    p.current_balance.step = T(scale * 2.0f * h / tau);
-    p.current_balance.offset_step = T(scale * h / tau);
+    p.current_balance.step = T(scale * 2.0f * h_slow / tau);
+    p.current_balance.offset_step = T(scale * h_slow / tau);
     const float i_min = 0.05f * c.motor.max_current / b.current;  // 5 % of the current limit
     p.current_balance.min_current_sq = T(i_min * i_min);
     p.current_balance.limit = T(scale * 0.05f);
@@ -248,11 +268,12 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.observer.rs.min_sin_angle = TE(0.1f);
   // Quasi-steady gate: speed estimate changing by less than e.rs_max_accel [rad/s^2 mech].
   p.observer.rs.max_speed_change = TE(e.rs_max_accel * pp / b.speed * h);
-  p.observer.rs.change_filter = TE(h / 0.02f);
+  // The gate's filter sees the change of one step once per slow-task period.
+  p.observer.rs.change_filter = TE(h_slow / 0.02f);
   // The decoupled law's error signal is already an Rs error in per unit: its gains are
   // dimensionless and a rate.
   p.observer.rs.kp = TE(e.rs_kp);
-  p.observer.rs.ki_step = TE(e.rs_ki * h);
+  p.observer.rs.ki_step = TE(e.rs_ki * h_slow);
   p.observer.rs.rs_min = TE(om.rs_nominal * e.rs_min_rel);
   p.observer.rs.rs_max = TE(om.rs_nominal * e.rs_max_rel);
   p.observer.rs.min_torque_current = TE(e.rs_enable_torque_current / b.current);
@@ -283,9 +304,10 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.stall_filter = T(h_speed / 0.05f);
   p.stall_steps = static_cast<int32_t>(c.protection.stall_time / h_speed);
   p.open_phase_current = T(c.protection.open_phase_current / b.current);
-  p.open_phase_steps = static_cast<int32_t>(c.protection.open_phase_time / h + 0.5f);
+  // A slow task (firmware/drive.h): samples once per slow-task period.
+  p.open_phase_steps = static_cast<int32_t>(c.protection.open_phase_time / h_slow + 0.5f);
   // The current loop's closed-loop time constant 1 / alpha_c + 1.5 h (docs/equations.md 8.1).
-  p.open_phase_filter = T(h / (1.0f / c.control.current_bandwidth + delay));
+  p.open_phase_filter = T(h_slow / (1.0f / c.control.current_bandwidth + delay));
   // At least 4 counts: three channels' quantisation alone can leave 1.5 counts in the sum.
   const float sum_max = c.protection.current_sum_max / b.current;
   p.current_sum_max = T(sum_max > 4.0f / half_range ? sum_max : 4.0f / half_range);
