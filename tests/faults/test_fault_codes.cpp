@@ -376,7 +376,10 @@ TYPED_TEST(FaultCodes, StallTripsAfterTheStallTime) {
 // sample, through the estimator) trips, the next one does not count and does not trip.
 TYPED_TEST(FaultCodes, OpenPhaseTripsWithThePhase) {
   using S = typename TestFixture::T;
-  const auto s0 = this->running();
+  auto s0 = this->running();
+  // The open-phase rule is a slow task (firmware/drive.h): the next ISR is its slot.
+  const int16_t n = this->p().speed_decimation;
+  s0.speed_divider = static_cast<int16_t>((this->p().slow_task_slot[afo::fw::kSlowTaskOpenPhase] + n - 1) % n);
   int k = 0;
   for (int j = 1; j < 3; ++j)
     if (std::abs(this->frame().current[j] - s0.offset[j]) > std::abs(this->frame().current[k] - s0.offset[k])) k = j;

@@ -39,7 +39,8 @@ template <typename T>
 struct CurrentBalanceState {
   num::Complex<T> c;  // kCurrentBalanceScale x the estimate of sum_k g_k a^-k
   T z0;               // kCurrentBalanceScale x the zero-sequence constant (offset residual) [pu]
-  CurrentBalanceState() : z0(T(0.0f)) {}
+  bool significant;   // c stands out of its noise: the correction applies (derived from c by the update)
+  CurrentBalanceState() : z0(T(0.0f)), significant(false) {}
 };
 
 // One NLMS step on the measured phase currents i (pu) and their Clarke transform i_ab.
@@ -55,6 +56,8 @@ inline void current_balance_update(const CurrentBalanceParams<T>& p, CurrentBala
   const T g = num::div(p.step, n2) * r;
   s.c.re = num::clamp(s.c.re + g * i_ab.re, -p.limit, p.limit);
   s.c.im = num::clamp(s.c.im - g * i_ab.im, -p.limit, p.limit);
+  // Decided here, where c moves (a slow task in the drive), not in every correction.
+  s.significant = num::max_of(num::abs(s.c.re), num::abs(s.c.im)) > p.significant;
 }
 
 // i_ab - (c / 3) conj(i_ab), once the estimate stands out of its own noise (with matched
@@ -62,7 +65,7 @@ inline void current_balance_update(const CurrentBalanceParams<T>& p, CurrentBala
 template <typename T>
 inline num::Complex<T> current_balance_correct(const CurrentBalanceParams<T>& p, const CurrentBalanceState<T>& s,
                                                const num::Complex<T>& i_ab) {
-  if (!p.enabled || !(num::max_of(num::abs(s.c.re), num::abs(s.c.im)) > p.significant)) return i_ab;
+  if (!p.enabled || !s.significant) return i_ab;
   const T third = T(1.0f / (3.0f * kCurrentBalanceScale));  // c / 3 with c held scaled
   return num::Complex<T>(i_ab.re - third * (s.c.re * i_ab.re + s.c.im * i_ab.im),
                          i_ab.im - third * (s.c.im * i_ab.re - s.c.re * i_ab.im));

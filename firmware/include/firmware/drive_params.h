@@ -30,9 +30,10 @@ enum SlowTask {
   kSlowTaskOpenPhase = 4,  // the open-phase rule (protection/open_phase.h)
   kSlowTaskCount = 5
 };
-// The slot of each task in a period of kSlowTaskSlots ISRs; with N below it, slot mod N. The open-phase
-// rule shares the slot of the current balance, the lightest.
-const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 3, 3};
+// The slot of each task in a period of four ISRs; with N below four, slot mod N. The current balance,
+// the lightest, shares the Rs law's slot (the Rs law costs only while its gates are on); the gain
+// plan the observer rebuilds after an Rs step falls into slot 3, with the open-phase rule.
+const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 2, 3};
 
 template <typename T>
 struct DriveParams {
