@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
     }
     std::printf("  running ISRs by slow-task slot (speed_decimation %d):\n    %-14s %8s %10s %10s\n", n_slots, "slot",
                 "ISRs", "mean", "worst");
-    static const char* const kTasks[] = {"speed, stall", "limits", "Rs, balance", "open phase"};
+    static const char* const kTasks[] = {"speed, stall", "limits", "balance", "open phase"};
     for (int k = 0; k < n_slots; ++k)
       std::printf("    %d %-12s %8zu %10.0f %10.0f\n", k, k < 4 ? kTasks[k] : "", slots[k].n,
                   slots[k].n ? slots[k].sum / static_cast<double>(slots[k].n) : 0.0, slots[k].worst);

@@ -67,12 +67,6 @@ struct ObserverInputs {
   T stator_frequency;         // omega_e, for the Rs-adaptation gate [pu]
   bool adapt_speed;
   bool adapt_rs;
-  // The Rs law runs in this step. The drive runs it every slow-task period, one ISR in
-  // speed_decimation (firmware/drive.h, docs/equations.md 8.9), with its gains for that period;
-  // between its steps Rs_hat and the gates hold.
-  bool rs_step;
-  ObserverInputs()
-      : torque_current(T(0.0f)), stator_frequency(T(0.0f)), adapt_speed(true), adapt_rs(false), rs_step(true) {}
 };
 
 template <typename T>
@@ -271,7 +265,7 @@ inline void observer_step_with(const Laws& laws, const ObserverParams<T>& p, Obs
   // the held voltage.
   const detail::ModelMatrix<T> a = detail::model_matrix(m, s.speed.estimate * m.speed_to_step, s.rs.estimate);
   const detail::ObserverMatrix<T> f = laws.matrix(p, s);
-  if (in.rs_step) laws.rs_update(p, s, f, in, speed_change);
+  laws.rs_update(p, s, f, in, speed_change);
   const ObserverGain<T> gain = f.gain;
 
   // f0 = h (A_hat x + B v + K (i_hat - i)): the correction is held over the step like the

@@ -39,7 +39,7 @@ const float kRsAdaptationSlowdown = 20.0f;
 // Quasi-steady operation: the dynamic torque J |d omega/dt| below this fraction of the rated
 // torque (0.93 %: 20 rad/s^2 on the paper motor, where the Rs gate was validated).
 const float kQuasiSteadyTorqueFraction = 0.009333f;
-// The slow tasks (firmware/drive.h: speed loop, stall check, flux reference and limits, Rs law,
+// The slow tasks (firmware/drive.h: speed loop, stall check, flux reference and limits,
 // current balance) run every N ISRs, N h per step (docs/equations.md 8.9): N is the largest that
 // keeps the fastest of them, the low-speed speed loop's double pole a_low, at most 0.05 rad per
 // step (N h a_low <= 0.05: the hold's delay N h / 2 costs 1.4 degrees of phase at its crossover

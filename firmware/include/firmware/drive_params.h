@@ -25,15 +25,14 @@ namespace fw {
 enum SlowTask {
   kSlowTaskSpeed = 0,      // speed PI and stall check
   kSlowTaskLimits = 1,     // flux reference with field weakening, voltage and current limits of i_q
-  kSlowTaskRs = 2,         // the observer's Rs law
-  kSlowTaskBalance = 3,    // current-sensor gain mismatch
-  kSlowTaskOpenPhase = 4,  // the open-phase rule (protection/open_phase.h)
-  kSlowTaskCount = 5
+  kSlowTaskBalance = 2,    // current-sensor gain mismatch
+  kSlowTaskOpenPhase = 3,  // the open-phase rule (protection/open_phase.h)
+  kSlowTaskCount = 4
 };
-// The slot of each task in a period of four ISRs; with N below four, slot mod N. The current balance,
-// the lightest, shares the Rs law's slot (the Rs law costs only while its gates are on); the gain
-// plan the observer rebuilds after an Rs step falls into slot 3, with the open-phase rule.
-const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 2, 3};
+// The slot of each task in a period of four ISRs; with N below four, slot mod N. (The observer's Rs
+// law stays at the full rate: subsampled, with its gain for the period, its estimate's noise doubled
+// at N = 4, and the low-speed speed estimate with it.)
+const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 3};
 
 template <typename T>
 struct DriveParams {
@@ -138,8 +137,8 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.calibration_samples = c.board.calibration_samples;
   p.magnetise_steps = static_cast<int32_t>(c.control.magnetise_time / h);
   p.speed_decimation = c.control.speed_decimation > 0 ? c.control.speed_decimation : 1;
-  // The slow tasks (speed loop, stall check, flux reference and limits, Rs law, current balance)
-  // run once per slow-task period N h (docs/equations.md 8.9): their gains per step are for it.
+  // The slow tasks (speed loop, stall check, flux reference and limits, current balance, open-phase
+  // rule) run once per slow-task period N h (docs/equations.md 8.9): their gains per step are for it.
   const float h_slow = h * static_cast<float>(p.speed_decimation);
   for (int16_t k = 0; k < kSlowTaskCount; ++k)
     p.slow_task_slot[k] = static_cast<int16_t>(kSlowTaskSlot[k] % p.speed_decimation);
@@ -269,12 +268,11 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.observer.rs.min_sin_angle = TE(0.1f);
   // Quasi-steady gate: speed estimate changing by less than e.rs_max_accel [rad/s^2 mech].
   p.observer.rs.max_speed_change = TE(e.rs_max_accel * pp / b.speed * h);
-  // The gate's filter sees the change of one step once per slow-task period.
-  p.observer.rs.change_filter = TE(h_slow / 0.02f);
+  p.observer.rs.change_filter = TE(h / 0.02f);
   // The decoupled law's error signal is already an Rs error in per unit: its gains are
   // dimensionless and a rate.
   p.observer.rs.kp = TE(e.rs_kp);
-  p.observer.rs.ki_step = TE(e.rs_ki * h_slow);
+  p.observer.rs.ki_step = TE(e.rs_ki * h);
   p.observer.rs.rs_min = TE(om.rs_nominal * e.rs_min_rel);
   p.observer.rs.rs_max = TE(om.rs_nominal * e.rs_max_rel);
   p.observer.rs.min_torque_current = TE(e.rs_enable_torque_current / b.current);

@@ -187,9 +187,6 @@ afo::fw::DriveParams<float> make_replay_params(const afo::fw::DriveConfig& confi
                                                 const ReplayOptions& o, double* step_norm) {
   afo::fw::DriveConfig c = config;
   c.board.pwm_frequency = static_cast<float>(1.0 / in.dt);
-  // The replay runs the Rs law at every sample (the drive runs it as a slow task, drive.h): its
-  // gains for one sample.
-  c.control.speed_decimation = 1;
   const afo::fw::DriveParams<float> p = afo::fw::make_drive_params<float>(c);
   const double norm = observer_step_norm(p, c);
   if (step_norm) *step_norm = norm;
