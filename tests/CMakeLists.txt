@@ -14,7 +14,7 @@ function(afo_unit_test name library)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
 endfunction()
 
-foreach(d config plant design numeric estimator control firmware trace hil regression pil replay sweep sensitivity faults zoo c2000 docs)
+foreach(d config plant design numeric estimator control firmware trace hil regression pil replay sweep sensitivity faults zoo commission c2000 docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

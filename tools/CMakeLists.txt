@@ -31,3 +31,12 @@ target_include_directories(afo_zoo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/zoo)
 target_link_libraries(afo_zoo PUBLIC afo_hal_host PRIVATE afo_warnings)
 add_executable(afodrive-zoo zoo/afodrive_zoo.cpp)
 target_link_libraries(afodrive-zoo PRIVATE afo_zoo CLI11::CLI11 Threads::Threads afo_warnings)
+
+# afodrive-commission (the identification run against the plant's truth); afo_commission is the
+# reusable part (tests/commission).
+add_library(afo_commission STATIC commission/commission.cpp)
+target_include_directories(afo_commission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/commission)
+target_link_libraries(afo_commission PUBLIC afo_zoo PRIVATE afo_warnings)
+add_executable(afodrive-commission commission/afodrive_commission.cpp)
+target_link_libraries(afodrive-commission PRIVATE afo_commission CLI11::CLI11 afo_warnings)
+target_compile_definitions(afodrive-commission PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

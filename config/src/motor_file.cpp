@@ -100,6 +100,19 @@ MotorParams load_motor_file(const std::string& path) {
   if (auto t = root.optional_table("friction"))
     m.friction = detail::read_friction(*t, m, mech.has("viscous_friction"));
   if (auto t = root.optional_table("thermal")) m.thermal = detail::read_thermal(*t, m);
+  if (auto t = root.optional_table("inverter_error")) {
+    InverterError e;
+    e.amplitude = t->non_negative("amplitude", "V");
+    e.vdc = t->positive("vdc", "V");
+    if (t->has("current") || t->has("voltage")) {
+      e.current = t->number_array("current");
+      e.voltage = t->number_array("voltage");
+      if (e.current.size() != e.voltage.size()) t->fail("voltage", "must have as many points as current");
+      for (size_t k = 1; k < e.current.size(); ++k)
+        if (!(e.current[k] > e.current[k - 1])) t->fail("current", "must increase");
+    }
+    m.inverter_error = e;
+  }
   doc.reject_unread_keys();
   return m;
 }

@@ -4,6 +4,7 @@
 // The equivalent circuit is per phase of the equivalent star, whatever the winding's connection.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "config/magnetising_curve.h"
 
@@ -40,6 +41,18 @@ struct Thermal {
   std::optional<double> thermal_capacitance;  // [J/K]
 };
 
+// The inverter's voltage error as a drive identified it (afodrive-commission writes it,
+// docs/commissioning.md): the per-leg error amplitude A = V_dc t_d / T + v_0 at the link vdc, and
+// the measured characteristic u(i) (phase current, per-leg error). Belongs to the drive that
+// measured it, not to the machine: only a firmware belief uses it (a scenario's
+// firmware_motor), the plant never does.
+struct InverterError {
+  double amplitude = 0.0;        // [V] per leg, beyond the current ripple
+  double vdc = 0.0;              // [V] the DC link it was measured at
+  std::vector<double> current;   // [A] phase current of each point, increasing
+  std::vector<double> voltage;   // [V] per-leg error at it
+};
+
 struct MotorParams {
   std::string name;
   std::string source_file;
@@ -73,6 +86,7 @@ struct MotorParams {
   std::optional<IronLoss> iron_loss;
   std::optional<Friction> friction;
   std::optional<Thermal> thermal;
+  std::optional<InverterError> inverter_error;
 
   // Derived coefficients (docs/equations.md section 1).
   double sigma() const { return 1.0 - lm * lm / (ls * lr); }

@@ -30,7 +30,9 @@ enum DlogChannel {
   kDlogFluxRef = 17,      // [Wb]
   kDlogRsActive = 18,     // 1 while Rs adaptation integrates
   kDlogEpsN = 19,         // normalised speed-adaptation signal [pu]
-  kDlogInnovation = 20    // filtered |i - i_hat| / |i| of the observer
+  kDlogInnovation = 20,   // filtered |i - i_hat| / |i| of the observer
+  kDlogIdentifyStep = 21, // identification run: identify::IdentifyStep (0 = none)
+  kDlogIdentifyPercent = 22 // identification run: progress [%]
 };
 
 template <typename T>
@@ -60,6 +62,8 @@ inline hal::DlogRecord make_dlog_record(const DriveParams<T>& p, const DriveStat
   r.channel[kDlogRsActive] = s.observer.rs.active ? 1.0f : 0.0f;
   r.channel[kDlogEpsN] = num::to_float(s.observer.speed.eps_n);
   r.channel[kDlogInnovation] = num::sqrt(num::to_float(s.observer.innovation_ratio_sq));
+  r.channel[kDlogIdentifyStep] = static_cast<float>(s.identify.step);
+  r.channel[kDlogIdentifyPercent] = s.identify.percent;
   return r;
 }
 

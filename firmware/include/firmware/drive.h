@@ -20,6 +20,7 @@
 #include "firmware/drive_command.h"
 #include "firmware/drive_params.h"
 #include "firmware/faults.h"
+#include "firmware/identify/identify_state.h"
 #include "firmware/protection.h"
 #include "firmware/state_id.h"
 #include "hal/hal_types.h"
@@ -106,6 +107,7 @@ struct DriveState {
   SnapshotSample<T> snapshot[kSnapshotLength];
   int32_t snapshot_head;         // next write position
   int32_t snapshot_count;        // valid samples (<= kSnapshotLength)
+  identify::IdentifyState identify;  // the identification run and its result record (firmware/identify/)
   DriveState()
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
         theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
@@ -312,6 +314,13 @@ inline void volts_per_hertz_step(const DriveParams<T>& p, DriveState<T>& s, cons
 }
 
 }  // namespace detail
+}  // namespace fw
+}  // namespace afo
+
+#include "firmware/identify/identify_step.h"
+
+namespace afo {
+namespace fw {
 
 // The estimator design choices of the product (est::ProductLaws in the estimator group's scalar).
 template <typename T>
@@ -363,6 +372,13 @@ inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveStat
         s.counter = 0;
         for (int k = 0; k < 3; ++k) s.offset_sum[k] = 0;
         detail::reset_control(p, s);
+      } else if (cmd.identify) {
+        // The identification run, after the ADC offsets are known (firmware/identify/).
+        s.id = s.calibrated ? kStateIdentifying : kStateCalibrating;
+        s.counter = 0;
+        for (int k = 0; k < 3; ++k) s.offset_sum[k] = 0;
+        detail::reset_control(p, s);
+        identify::identify_start(s.identify);
       }
       break;
     case kStateCalibrating:
@@ -378,9 +394,10 @@ inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveStat
           s.offset_fine[k] = num::times_int(p.current_per_count_fine, s.offset_sum[k] - whole * p.calibration_samples);
         }
         s.calibrated = true;
-        s.id = cmd.run ? kStateMagnetising : kStateIdle;
+        s.id = cmd.run ? kStateMagnetising : cmd.identify ? kStateIdentifying : kStateIdle;
         s.counter = 0;
         detail::reset_control(p, s);
+        if (s.id == kStateIdentifying) identify::identify_start(s.identify);
       }
       break;
     case kStateMagnetising:
@@ -402,6 +419,23 @@ inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveStat
           s.id = kStateRunning;
           s.counter = 0;
         }
+      }
+      break;
+    case kStateIdentifying:
+      // Dropping the command (or a run command) aborts the run; the end of its last step
+      // leaves the result record and returns to idle.
+      if (!cmd.identify || cmd.run) {
+        s.identify.result.status = identify::kStatusAborted;
+        s.identify.step = identify::kStepDone;
+        s.id = kStateIdle;
+        s.counter = 0;
+        break;
+      }
+      enable = identify::identify_step(p, s);
+      if (s.identify.step == identify::kStepDone) {
+        s.id = kStateIdle;
+        s.counter = 0;
+        enable = false;
       }
       break;
     case kStateFault:

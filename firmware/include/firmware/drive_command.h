@@ -12,7 +12,9 @@ struct DriveCommand {
   bool run;
   bool rs_adaptation;  // enable stator-resistance adaptation
   bool clear_fault;
-  DriveCommand() : speed_ref(0.0f), id_ref(0.0f), iq_ref(0.0f), run(false), rs_adaptation(false), clear_fault(false) {}
+  bool identify;       // from idle (run off): the identification run (docs/commissioning.md); dropping it aborts
+  DriveCommand()
+      : speed_ref(0.0f), id_ref(0.0f), iq_ref(0.0f), run(false), rs_adaptation(false), clear_fault(false), identify(false) {}
 };
 
 }  // namespace fw

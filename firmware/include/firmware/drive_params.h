@@ -14,6 +14,7 @@
 #include "control/voltage_limit.h"
 #include "estimator/adaptive_flux_observer.h"
 #include "firmware/drive_config.h"
+#include "firmware/identify/identify_params.h"
 #include "firmware/per_unit.h"
 #include "firmware/scalar_groups.h"
 
@@ -42,6 +43,7 @@ struct DriveParams {
   ctl::ModulatorParams<T> modulator;
   ctl::CurrentBalanceParams<T> current_balance;
   ctl::EncoderSpeedParams<T> encoder;
+  identify::IdentifyParams identify;  // the identification run (firmware/identify/)
   // The estimator group's scalar (firmware/scalar_groups.h).
   est::ObserverParams<typename EstimatorScalar<T>::type> observer;
   typename EstimatorScalar<T>::type rs_nominal;   // [pu]
@@ -297,6 +299,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
                        : budget_ticks > 4.0e9f ? static_cast<uint32_t>(4000000000UL)
                                               : static_cast<uint32_t>(budget_ticks + 0.5f);
   p.rs_clamp_steps = static_cast<int32_t>(c.protection.rs_clamp_time / h + 0.5f);
+  p.identify = identify::make_identify_params(c, b);
   return p;
 }
 

@@ -26,7 +26,7 @@ namespace protection {
 template <typename T>
 inline DriveCommand entry_check(const DriveParams<T>& p, DriveState<T>& s, const hal::AdcFrame& adc,
                                 const DriveCommand& cmd) {
-  const bool gates_on = s.id == kStateMagnetising || s.id == kStateRunning;
+  const bool gates_on = s.id == kStateMagnetising || s.id == kStateRunning || s.id == kStateIdentifying;
   if (!gates_on) {
     reset_open_phase(s);
     reset_current_sum(s);

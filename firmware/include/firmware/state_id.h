@@ -9,7 +9,8 @@ enum DriveStateId {
   kStateCalibrating = 1,
   kStateMagnetising = 2,
   kStateRunning = 3,
-  kStateFault = 4
+  kStateFault = 4,
+  kStateIdentifying = 5   // the identification run (firmware/identify/, docs/commissioning.md)
 };
 
 }  // namespace fw

@@ -2,6 +2,8 @@
 #include <fstream>
 #include <string>
 
+#include "config/motor_params.h"
+#include "firmware/identify/identified_config.h"
 #include "hal_host/drive_config_io.h"
 #include "scenario_sections.h"
 
@@ -57,12 +59,31 @@ void read_estimator_extras(const TableView& t, Scenario& s) {
   s.rs_adaptation_start = t.number_or("rs_adaptation_start", -1.0);
 }
 
+// [scenario] firmware_motor: the firmware's belief is this motor file (an identified one,
+// afodrive-commission), the plant keeps the scenario's motor. Its [inverter_error] becomes the
+// dead-time compensation's characteristic (firmware/identify/identified_config.h).
+afo::fw::DriveConfig firmware_motor_config(const TableView& sc, const std::string& path, const Scenario& s) {
+  const std::string file = afo::cfg::resolve_relative(path, sc.string("firmware_motor"));
+  if (!std::filesystem::is_regular_file(file) || !std::ifstream(file).good())
+    sc.fail("firmware_motor", "cannot open " + file + " (must be a readable regular file)");
+  const afo::cfg::MotorParams belief = afo::cfg::load_motor_file(file);
+  afo::fw::BoardConfig board = board_config(s.plant);
+  if (belief.inverter_error) {
+    afo::fw::identify::IdentifyResult r = afo::fw::identify::IdentifyState().result;
+    r.status = afo::fw::identify::kStatusValid;
+    r.inverter_amplitude = static_cast<float>(belief.inverter_error->amplitude);
+    r.vdc = static_cast<float>(belief.inverter_error->vdc);
+    board = afo::fw::identify::identified_board(board, r);
+  }
+  return afo::fw::default_drive_config(motor_config(belief), board);
+}
+
 }  // namespace
 
 void read_firmware(const TableView& root, const std::string& path, Scenario& s) {
   TableView sc = root.table("scenario");
   afo::fw::DriveConfig& c = s.drive;
-  c = product_drive_config(s.plant.motor, s.plant);
+  c = sc.has("firmware_motor") ? firmware_motor_config(sc, path, s) : product_drive_config(s.plant.motor, s.plant);
   if (sc.has("mode")) c.mode = static_cast<int16_t>(mode_of(sc, "mode"));
   const auto mismatch = root.optional_table("mismatch");
   if (mismatch) read_mismatch(*mismatch, c.motor);

@@ -32,7 +32,7 @@ struct PwmCommand {
 
 // Data-log record: named float channels in SI units (docs/trace-columns.md), filled by the
 // firmware at the DLOG prescaler.
-enum { kDlogChannels = 21 };
+enum { kDlogChannels = 23 };
 struct DlogRecord {
   float channel[kDlogChannels];
 };

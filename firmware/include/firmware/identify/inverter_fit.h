@@ -1,0 +1,63 @@
+#ifndef AFODRIVE_FIRMWARE_IDENTIFY_INVERTER_FIT_H
+#define AFODRIVE_FIRMWARE_IDENTIFY_INVERTER_FIT_H
+// Stator resistance and the inverter's voltage error from the DC test's level means
+// (docs/equations.md 13.1). SI, float; run once, after the last level.
+#include <math.h>
+
+#include "firmware/identify/identify_state.h"
+
+namespace afo {
+namespace fw {
+namespace identify {
+
+// Geometry of the inverter error in the commanded voltage along each test axis, for a per-leg
+// error u(i) = A sign(i) (all phase currents beyond the ripple):
+//   phase-a axis: v = (2/3) (u(I) - u(-I/2)/2 - u(-I/2)/2) = (4/3) A
+//   beta axis:    v = (1/sqrt(3)) (u(sqrt(3)/2 I) - u(-sqrt(3)/2 I)) = (2/sqrt(3)) A
+const float kAxisErrorGain[kDcAxes] = {1.33333333f, 1.15470054f};
+// The phase current of the beta-axis test: i_b = -i_c = (sqrt(3)/2) I.
+const float kBetaPhaseCurrent = 0.866025404f;
+
+// Aitken's extrapolation of three window means of a settling exponential (v1, v2, v3 oldest
+// first): v_inf = v3 + d2 q / (1 - q), q = d2 / d1. Used only when the steps shrink
+// monotonically (0 <= q < 1); otherwise the newest mean.
+inline float settled_value(const float v[3]) {
+  const float d1 = v[1] - v[0], d2 = v[2] - v[1];
+  if (!(d1 * d2 > 0.0f) || !(fabsf(d2) < 0.95f * fabsf(d1))) return v[2];
+  const float q = d2 / d1;
+  return v[2] + d2 * q / (1.0f - q);
+}
+
+// Least squares over the upper levels of both axes of V = Rs I + g_axis A (unknowns Rs, A);
+// then the characteristic u(i) at every beta-axis level, u = (V - Rs I) / g_beta at
+// i = (sqrt(3)/2) I. Returns false if the fit is singular or Rs is not positive.
+inline bool fit_resistance_and_inverter(IdentifyResult& r) {
+  float s_ii = 0.0f, s_ig = 0.0f, s_gg = 0.0f, s_iv = 0.0f, s_gv = 0.0f;
+  for (int a = 0; a < kDcAxes; ++a) {
+    const float g = kAxisErrorGain[a];
+    for (int k = kDcFitFirstLevel; k < kDcLevels; ++k) {
+      const float i = r.level_current[a][k], v = r.level_voltage[a][k];
+      s_ii += i * i;
+      s_ig += i * g;
+      s_gg += g * g;
+      s_iv += i * v;
+      s_gv += g * v;
+    }
+  }
+  const float det = s_ii * s_gg - s_ig * s_ig;
+  if (!(det > 1e-12f * s_ii * s_gg)) return false;
+  r.rs = (s_iv * s_gg - s_gv * s_ig) / det;
+  r.inverter_amplitude = (s_ii * s_gv - s_ig * s_iv) / det;
+  for (int k = 0; k < kDcLevels; ++k) {
+    const float i = r.level_current[1][k];
+    r.char_current[k] = kBetaPhaseCurrent * i;
+    r.char_voltage[k] = (r.level_voltage[1][k] - r.rs * i) / kAxisErrorGain[1];
+  }
+  return r.rs > 0.0f && r.inverter_amplitude == r.inverter_amplitude;
+}
+
+}  // namespace identify
+}  // namespace fw
+}  // namespace afo
+
+#endif

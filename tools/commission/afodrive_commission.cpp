@@ -1,0 +1,65 @@
+// afodrive-commission --motor FILE [--variant realistic|ideal] [--no-rotation] --out DIR
+// The drive identifies its motor and inverter from the nameplate (docs/commissioning.md). Prints
+// the identified values against the truth (the motor file, which builds the plant); writes
+// DIR/NAME_identified.toml, the trace DIR/NAME_commission.csv and its plot. Exit code 0 when every
+// identified value is within the documented accuracy, 1 when not, 2 on bad input.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "commission.h"
+#include "config/config_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"afodrive-commission: the drive identifies its motor and inverter (docs/commissioning.md)"};
+  afo::commission::Options o;
+  std::string variant = "realistic";
+  app.add_option("--motor", o.motor_path, "motor file: the plant's truth; the firmware is given its nameplate only")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--variant", variant, "realistic (switching inverter, dead time, ADC noise and offsets) or ideal")
+      ->check(CLI::IsMember({"realistic", "ideal"}));
+  app.add_flag("--no-rotation", o.no_rotation, "the load is coupled: only standstill steps");
+  app.add_option("--out", o.out_dir, "output folder")->required();
+  CLI11_PARSE(app, argc, argv);
+  o.variant = variant == "ideal" ? afo::zoo::Variant::ideal : afo::zoo::Variant::realistic;
+  afo::commission::Result r;
+  try {
+    r = afo::commission::run(o);
+  } catch (const afo::cfg::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "afodrive-commission: %s\n", e.what());
+    return 2;
+  }
+  std::printf("motor         %s (%s variant%s)\n", r.motor.c_str(), variant.c_str(), o.no_rotation ? ", no rotation" : "");
+  std::printf("run           %.3f s simulated (standstill steps %.3f s), status %d%s\n", r.duration,
+              r.standstill_duration, r.status,
+              r.status == 1 ? " (valid)" : r.status == 3 ? " (a level did not settle)" : "");
+  if (r.fault) std::printf("fault         code %d: the run tripped\n", r.fault);
+  std::printf("\n| parameter | identified | true | error | limit | |\n|---|---|---|---|---|---|\n");
+  for (const auto& c : r.rows) {
+    if (c.absolute)
+      std::printf("| %s | %.5g %s | %.5g %s | %+.4f V | %.3f V | %s |\n", c.name.c_str(), c.identified, c.unit.c_str(),
+                  c.truth, c.unit.c_str(), c.error, c.limit, c.pass ? "ok" : "OUTSIDE");
+    else
+      std::printf("| %s | %.5g %s | %.5g %s | %+.3f %% | %.2f %% | %s |\n", c.name.c_str(), c.identified, c.unit.c_str(),
+                  c.truth, c.unit.c_str(), 100.0 * c.error, 100.0 * c.limit, c.pass ? "ok" : "OUTSIDE");
+  }
+  for (const auto& n : r.not_identified) std::printf("| %s | not identified | | | | |\n", n.c_str());
+  std::printf("\n");
+  if (!r.identified_file.empty()) std::printf("identified    %s\n", r.identified_file.c_str());
+  std::printf("trace         %s\n", r.trace_file.c_str());
+  const std::string png = r.trace_file.substr(0, r.trace_file.size() - 4) + ".png";
+  const std::string cmd = "/usr/bin/python3 " + std::string(AFO_SOURCE_DIR) + "/tools/commission/plot_commission.py '" +
+                          r.trace_file + "' '" + png + "' --title '" + r.motor + "' > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) == 0) std::printf("plot          %s\n", png.c_str());
+  else std::printf("plot          not written (needs /usr/bin/python3 with matplotlib)\n");
+  std::printf("result        %s\n", r.pass ? "every identified value within its documented accuracy"
+                                           : "NOT within the documented accuracy (see the table)");
+  return r.pass ? 0 : 1;
+}

@@ -1,0 +1,67 @@
+#pragma once
+// afodrive-commission: the drive identifies its motor and its inverter (docs/commissioning.md).
+// The plant is built from the motor file (the truth); the firmware is given only the nameplate
+// (firmware/identify/nameplate.h) and the board, runs its identification state in the closed loop,
+// and its result record is compared with the truth. SI units.
+#include <string>
+#include <vector>
+
+#include "zoo.h"
+
+namespace afo::commission {
+
+// A change of the plant against its motor file: the tests' teeth (a truth moved by 10 % must move
+// the identified value by about as much).
+struct PlantChange {
+  double rs_factor = 1.0;         // stator resistance x this
+  double dead_time_factor = 1.0;  // inverter dead time x this (realistic variant)
+  double open_phase_time = -1.0;  // [s] phase open_phase_channel opens at this time, < 0 = never
+  int open_phase_channel = 0;
+  double nameplate_current_factor = 1.0;  // the nameplate current the firmware is given, x this
+};
+
+struct Options {
+  std::string motor_path;
+  afo::zoo::Variant variant = afo::zoo::Variant::realistic;
+  bool no_rotation = false;
+  std::string out_dir;
+  PlantChange plant;
+  double max_time = 60.0;  // [s] simulated: the run is stopped (and fails) beyond this
+  int seed = 11;           // ADC noise seed (realistic variant)
+};
+
+// One compared value.
+struct Compared {
+  std::string name, unit;
+  double identified = 0.0, truth = 0.0;
+  double error = 0.0;      // relative, or absolute [unit] when `absolute`
+  bool absolute = false;
+  double limit = 0.0;      // the documented accuracy (docs/commissioning.md)
+  bool pass = false;
+};
+
+struct Result {
+  std::string motor;          // file stem
+  int status = 0;             // identify::IdentifyStatus of the record
+  int fault = 0;              // FaultCode if the run tripped
+  double fault_time = -1.0;   // [s]
+  double duration = 0.0;      // [s] simulated, the firmware's own count
+  double standstill_duration = 0.0;  // [s] of the standstill steps
+  std::vector<Compared> rows;
+  std::vector<std::string> not_identified;  // parameters the run does not identify yet
+  std::string identified_file, trace_file, plot_file;
+  bool pass = false;          // every compared value within its limit, status valid, no fault
+};
+
+// Runs the identification; writes DIR/NAME_identified.toml and the trace DIR/NAME_commission.csv.
+Result run(const Options& o);
+
+// The documented accuracy (docs/commissioning.md): realistic variant, the ideal is a quarter.
+struct Accuracy {
+  double rs_rel = 0.02;
+  double inverter_rel = 0.10;
+  double inverter_abs = 0.2;  // [V] the larger of the two counts
+};
+Accuracy accuracy_for(afo::zoo::Variant v);
+
+}  // namespace afo::commission
