@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
       std::printf("| %s | %.5g %s | %.5g %s | %+.3f %% | %.2f %% | %s |\n", c.name.c_str(), c.identified, c.unit.c_str(),
                   c.truth, c.unit.c_str(), 100.0 * c.error, 100.0 * c.limit, c.pass ? "ok" : "OUTSIDE");
   }
+  std::printf("\nDC test levels (commanded voltage along the axis; docs/equations.md 13.1):\n");
+  for (const auto& l : r.levels)
+    std::printf("  %-7s I = %9.4f A   V = %9.4f V\n", l.axis == 0 ? "phase a" : "beta", l.current, l.voltage);
+  std::printf("\n");
   for (const auto& n : r.not_identified) std::printf("| %s | not identified | | | | |\n", n.c_str());
   std::printf("\n");
   if (!r.identified_file.empty()) std::printf("identified    %s\n", r.identified_file.c_str());

@@ -174,6 +174,8 @@ Result run(const Options& o) {
   trace.close();
   const id::IdentifyResult& r = sim.drive().state().identify.result;
   res.status = r.status;
+  for (int16_t j = 0; j < id::kDcPoints; ++j)
+    res.levels.push_back({id::dc_point_axis(j), r.point_current[j], r.point_voltage[j]});
   res.duration = r.duration;
   res.standstill_duration = r.duration;
   res.not_identified = {"equivalent_circuit.rr", "equivalent_circuit.ls", "equivalent_circuit.lr",

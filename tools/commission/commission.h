@@ -48,6 +48,9 @@ struct Result {
   double duration = 0.0;      // [s] simulated, the firmware's own count
   double standstill_duration = 0.0;  // [s] of the standstill steps
   std::vector<Compared> rows;
+  // The DC test's level means: axis (0 phase a, 1 beta), current [A], commanded voltage [V].
+  struct Level { int axis; double current, voltage; };
+  std::vector<Level> levels;
   std::vector<std::string> not_identified;  // parameters the run does not identify yet
   std::string identified_file, trace_file, plot_file;
   bool pass = false;          // every compared value within its limit, status valid, no fault

@@ -28,12 +28,10 @@ inline float dc_axis_angle(int16_t axis) { return axis == 0 ? 0.0f : 1.57079633f
 
 // Stores the settled level and moves to the next; returns true after the last point.
 inline bool dc_next_level(IdentifyState& id, float v_settled, float i_mean, const PerUnitBase& b) {
-  id.result.level_voltage[id.axis][id.level] = v_settled * b.voltage;
-  id.result.level_current[id.axis][id.level] = i_mean * b.current;
+  id.result.point_voltage[id.point] = v_settled * b.voltage;
+  id.result.point_current[id.point] = i_mean * b.current;
   id.windows = 0;
-  if (++id.level < kDcLevels) return false;
-  id.level = 0;
-  return ++id.axis >= kDcAxes;
+  return ++id.point >= kDcPoints;
 }
 
 // One period of the DC test. Returns false if the protection tripped (open phase); sets
@@ -43,9 +41,9 @@ inline bool dc_test_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
   IdentifyState& id = s.identify;
   const IdentifyParams& ip = p.identify;
   finished = false;
-  const num::Complex<T> unit = num::unit_vector(T(dc_axis_angle(id.axis)));
+  const num::Complex<T> unit = num::unit_vector(T(dc_axis_angle(dc_point_axis(id.point))));
   s.i_dq = ctl::park(s.i_ab, unit);
-  s.i_ref = num::Complex<T>(T(ip.rated_current * dc_level_fraction(id.level)), T(0.0f));
+  s.i_ref = num::Complex<T>(T(ip.rated_current * dc_level_fraction(dc_point_level(id.point))), T(0.0f));
   // Protection as in the running drive: the reference projected on each phase against its
   // measurement (a phase carrying a test current but reading none trips kFaultOpenPhase).
   if (protection::open_phase_check(p, s, unit, false)) return false;
@@ -66,19 +64,19 @@ inline bool dc_test_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
   ++id.vdc_count;
   if (++id.counter < ip.window_steps) return true;
   const float n = static_cast<float>(id.counter);
-  id.window_v[0] = id.window_v[1];
-  id.window_v[1] = id.window_v[2];
-  id.window_v[2] = id.sum_v / n;
+  const float v_window = id.sum_v / n;
+  id.window_v[id.windows] = v_window;
   id.window_i = id.sum_i / n;
   id.sum_v = 0.0f;
   id.sum_i = 0.0f;
   id.counter = 0;
   ++id.windows;
-  const float change = fabsf(id.window_v[2] - id.window_v[1]);
-  const bool settled = id.windows >= kDcMinWindows && change < kSettleTolerance * fabsf(id.window_v[2]);
+  if (id.windows < kDcMinWindows) return true;
+  const float v_settled = settled_value(id.window_v, id.windows);
+  const bool settled = fabsf(v_settled - v_window) < kSettleTolerance * fabsf(v_settled);
   if (!settled && id.windows < kDcMaxWindows) return true;
   if (!settled) id.not_settled = true;
-  finished = dc_next_level(id, settled_value(id.window_v), id.window_i, p.base);
+  finished = dc_next_level(id, v_settled, id.window_i, p.base);
   return true;
 }
 

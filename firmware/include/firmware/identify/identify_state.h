@@ -34,21 +34,21 @@ struct IdentifyResult {
   // The characteristic u(i) measured along the beta axis (docs/equations.md 13.1) [A], [V].
   float char_current[kDcLevels];
   float char_voltage[kDcLevels];
-  // The level means: current [A] and commanded voltage [V] along the test axis.
-  float level_current[kDcAxes][kDcLevels];
-  float level_voltage[kDcAxes][kDcLevels];
+  // The points' means (in the order of dc_point_axis / dc_point_level): current [A] and
+  // commanded voltage [V] along the test axis.
+  float point_current[kDcPoints];
+  float point_voltage[kDcPoints];
   float duration;                     // [s] of the whole run
 };
 
 struct IdentifyState {
   int16_t step;          // IdentifyStep
-  int16_t axis;          // 0: phase-a axis, 1: beta axis
-  int16_t level;
+  int16_t point;         // DC test point (identify_params.h: its axis and level)
   int16_t windows;       // windows measured at this level
   int32_t counter;       // ISR periods in this window
   int32_t steps;         // ISR periods since the start of the run
   float sum_v, sum_i;    // this window's sums [pu]
-  float window_v[3];     // the last three window means of the voltage, newest last [pu]
+  float window_v[kDcMaxWindows];  // this level's window means of the voltage, oldest first [pu]
   float window_i;        // the last window's mean current [pu]
   float vdc_sum;         // [pu] over the whole DC test
   int32_t vdc_count;
@@ -56,9 +56,9 @@ struct IdentifyState {
   bool not_settled;
   IdentifyResult result;
   IdentifyState()
-      : step(kStepNone), axis(0), level(0), windows(0), counter(0), steps(0), sum_v(0.0f), sum_i(0.0f), window_i(0.0f),
+      : step(kStepNone), point(0), windows(0), counter(0), steps(0), sum_v(0.0f), sum_i(0.0f), window_i(0.0f),
         vdc_sum(0.0f), vdc_count(0), percent(0.0f), not_settled(false) {
-    for (int k = 0; k < 3; ++k) window_v[k] = 0.0f;
+    for (int k = 0; k < kDcMaxWindows; ++k) window_v[k] = 0.0f;
     result.status = kStatusNone;
     result.rs = 0.0f;
     result.inverter_amplitude = 0.0f;
@@ -67,10 +67,10 @@ struct IdentifyState {
     for (int k = 0; k < kDcLevels; ++k) {
       result.char_current[k] = 0.0f;
       result.char_voltage[k] = 0.0f;
-      for (int a = 0; a < kDcAxes; ++a) {
-        result.level_current[a][k] = 0.0f;
-        result.level_voltage[a][k] = 0.0f;
-      }
+    }
+    for (int k = 0; k < kDcPoints; ++k) {
+      result.point_current[k] = 0.0f;
+      result.point_voltage[k] = 0.0f;
     }
   }
 };

@@ -44,7 +44,7 @@ inline bool identify_step(const DriveParams<T>& p, DriveState<T>& s) {
   ++id.steps;
   bool finished = false;
   if (!dc_test_step(p, s, finished)) return false;
-  id.percent = 100.0f * static_cast<float>(id.axis * kDcLevels + id.level) / static_cast<float>(kDcPoints);
+  id.percent = 100.0f * static_cast<float>(id.point) / static_cast<float>(kDcPoints);
   if (finished) identify_finish(p, id);
   return true;
 }
