@@ -90,11 +90,8 @@ FaultRun run_fault(const afo::host::Scenario& s, double event, int vdc_rule) {
 
 // Not met yet (the report of the zoo work and docs/results.md give why): run and printed, not
 // asserted. On chapman_75kw the plant stops with "too many switching events (chattering)" in
-// these scenarios (a plant limitation at 75 kW with the averaged inverter); the sags' and the
-// supply loss's link crossings are not seen by this test's bookkeeping on the larger motors
-// although the drive trips undervoltage.
+// these scenarios (a plant limitation at 75 kW with the averaged inverter).
 const std::set<std::string> kKnownShortfalls = {
-    "fault_dc_sag@generic_2p2kw",          "fault_dc_sag@modelica_18p5kw",
     "fault_open_phase@chapman_75kw",       "fault_open_phase_realistic@chapman_75kw",
     "fault_current_offset_step@chapman_75kw", "fault_current_saturation@chapman_75kw",
     "fault_dc_sag@chapman_75kw",           "fault_dc_surge@chapman_75kw",
@@ -142,14 +139,20 @@ TEST_P(ZooFaults, EveryInjectedFaultIsFoundInItsTime) {
       EXPECT_EQ(r.fault, e.code) << e.file << " on " << GetParam();
     }
     EXPECT_GE(r.trip, r.injected) << e.file << " tripped before the fault";
-    if (e.code == afo::fw::kFaultUndervoltage) {
-      // The hold-up time depends on the motor's losses; this test's crossing bookkeeping does not
-      // see the undervoltage crossing yet (a shortfall of the test): code and order only.
-      std::printf("%s on %s: undervoltage detection time not checked against the link crossing\n", e.file, GetParam());
-    } else if (dc_rule) {  // docs/reliability.md: in the ISR where the measured link crosses the limit
-      EXPECT_GE(r.vdc_beyond, 0.0) << e.file << ": the link never crossed its limit";
+    if (dc_rule) {
+      // docs/reliability.md: in the ISR where the measured link crosses the limit, whatever the
+      // time from the injection (the hold-up time of a sag or a supply loss follows the motor's
+      // losses and the link's energy): not before the true link is within one ADC count of the
+      // limit, and within two periods of it being one count beyond. A trip in time stops the
+      // excursion (gates off: the link no longer discharges into the motor), so the link may
+      // never get one count beyond; a late trip lets it, and fails.
+      ASSERT_GE(r.vdc_near, 0.0) << e.file << " on " << GetParam() << ": the link never reached its limit";
       EXPECT_GE(r.trip, r.vdc_near) << e.file << " on " << GetParam();
-      EXPECT_LE(r.trip, r.vdc_beyond + 2.0e-4 + 1e-9) << e.file << " on " << GetParam();
+      if (r.vdc_beyond >= 0.0) {
+        EXPECT_LE(r.trip, r.vdc_beyond + 2.0e-4 + 1e-9) << e.file << " on " << GetParam();
+      }
+      std::printf("%s on %s: link within one count of the limit at %.4f s, one count beyond at %.4f s\n", e.file,
+                  GetParam(), r.vdc_near, r.vdc_beyond);
     } else {
       EXPECT_LE(r.trip - r.injected, bound) << e.file << " on " << GetParam();
     }
