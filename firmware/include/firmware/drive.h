@@ -235,6 +235,14 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   const T iq_current_max = s.iq_current_max;
   T iq_motoring = iq_current_max, iq_generating = iq_current_max;
   ctl::voltage_limited_iq(p.voltage_limit, vl, id_ref, iq_current_max, iq_motoring, iq_generating);
+  // At the voltage limit with more than half of the voltage taken by the back-EMF (high speed,
+  // field weakening, a hard acceleration near base speed) the current loop cannot follow its
+  // reference at the designed response. s.v_mag_sq, s.clipped and s.omega_e are the last period's
+  // (|v| below 0.999 v_max compared as its square: no root in the ISR).
+  // (At low back-EMF a loop at its limit is what an open phase itself causes.) The open-phase
+  // and the stall rule (protection/) do not count such periods.
+  const bool loop_limited = (s.clipped || !(s.v_mag_sq < v_max * v_max * T(0.998001f))) &&
+                            !(num::abs(s.omega_e) * lam < T(0.5f) * v_max);
   // Positive i_q motors at positive stator frequency.
   const bool forward = !(s.omega_e < zero);
   const T iq_hi = forward ? iq_motoring : iq_generating;
@@ -251,7 +259,7 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
       const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
       const T t_hi = num::min_of(p.torque_limit, k_t * iq_hi);
       s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r, t_lo, t_hi);
-      if (protection::stall_check(p, s, num::min_of(p.torque_limit, k_t * iq_current_max))) return false;
+      if (protection::stall_check(p, s, num::min_of(p.torque_limit, k_t * iq_current_max), loop_limited)) return false;
     }
     iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
     iq_ref = num::clamp(iq_ref, iq_lo, iq_hi);
@@ -261,13 +269,6 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
                                                                (-iq_lo < iq_current_max && !(iq_ref > iq_lo)));
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
-  // At the voltage limit with more than half of the voltage taken by the back-EMF (high speed,
-  // field weakening, a hard acceleration near base speed) the current loop cannot follow its
-  // reference at the designed response. s.v_mag_sq, s.clipped and s.omega_e are the last period's
-  // (|v| below 0.999 v_max compared as its square: no root in the ISR).
-  // (At low back-EMF a loop at its limit is what an open phase itself causes.)
-  const bool loop_limited = (s.clipped || !(s.v_mag_sq < v_max * v_max * T(0.998001f))) &&
-                            !(num::abs(s.omega_e) * lam < T(0.5f) * v_max);
   if (protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
   // Indirect field orientation: slip from the torque current and the model flux.
