@@ -88,15 +88,12 @@ FaultRun run_fault(const afo::host::Scenario& s, double event, int vdc_rule) {
   return r;
 }
 
-// Not met yet (the report of the zoo work and docs/results.md give why): run and printed, not
-// asserted. On chapman_75kw the plant stops with "too many switching events (chattering)" in
-// these scenarios (a plant limitation at 75 kW with the averaged inverter).
-const std::set<std::string> kKnownShortfalls = {
-    "fault_open_phase@chapman_75kw",       "fault_open_phase_realistic@chapman_75kw",
-    "fault_current_offset_step@chapman_75kw", "fault_current_saturation@chapman_75kw",
-    "fault_dc_sag@chapman_75kw",           "fault_dc_surge@chapman_75kw",
-    "fault_dc_loss@chapman_75kw",          "fault_isr_overrun@chapman_75kw",
-    "fault_locked_rotor@chapman_75kw"};
+// Not met yet (docs/results.md, "Faults on the zoo's motors"): run and printed, not asserted. On
+// chapman_75kw the plant stops with "too many switching events (chattering)" after the trip in
+// these two scenarios (the gates off on a spinning 75 kW machine with iron loss; the other 16
+// complete and are asserted).
+const std::set<std::string> kKnownShortfalls = {"fault_current_saturation@chapman_75kw",
+                                                "fault_isr_overrun@chapman_75kw"};
 
 class ZooFaults : public testing::TestWithParam<const char*> {};
 
