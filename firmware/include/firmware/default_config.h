@@ -124,7 +124,7 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   pr.stall_speed_error = 0.05f * m.max_speed;
   pr.stall_min_accel = default_rules::quasi_steady_accel(m);
   pr.stall_time = 0.5f;
-  // Open phase: 0.4 x the rated magnetising current on a phase's reference, 3 ms.
+  // Open phase: 0.25 x the rated magnetising current on a phase's reference, 3 ms.
   pr.open_phase_current = 0.25f * default_rules::rated_magnetising_current(m);
   pr.open_phase_time = 3e-3f;
   // Current-sum plausibility: 5 % of the current limit (+ 5 % of the largest phase current), 1 ms.
