@@ -1,5 +1,6 @@
 // Every injected fault of docs/reliability.md (scenarios/fault_*.toml), moved to three zoo motors
-// (tools/zoo/transplant.h: the 2.2 kW, the 18.5 kW and the largest, 75 kW), is detected with its
+// (tools/zoo/transplant.h: the 2.2 kW, the 18.5 kW and the largest, 75 kW; CTest runs the 2.2 kW
+// only: tests/zoo/CMakeLists.txt), is detected with its
 // fault code within its documented time; the scenarios that must not trip do not.
 #include <gtest/gtest.h>
 
