@@ -1,6 +1,6 @@
 // control/flux_reference.h: rated flux up to omega_fw, lam_rated omega_fw/|omega_e| above it,
 // and the voltage-feedback trim that lowers the flux when the current controller runs out of
-// voltage and releases it again, at its slower release gain (docs/equations.md section 8.3).
+// voltage and releases it again (docs/equations.md section 8.3).
 #include <gtest/gtest.h>
 
 #include "control/flux_reference.h"
@@ -15,7 +15,6 @@ FluxReferenceParams<float> params() {
   p.min_flux = 0.12f;
   p.omega_fw = 0.9f;
   p.trim_gain_step = 0.002f;
-  p.trim_release_step = 0.0002f;
   p.voltage_margin = 0.98f;
   return p;
 }
@@ -54,34 +53,10 @@ TEST(FluxReference, TrimIntegratesTheVoltageShortfallAndReleases) {
   for (int k = 0; k < 100000; ++k) afo::ctl::flux_reference(p, f, 0.5f, v_mag, v_max, 0.4f);
   EXPECT_NEAR(afo::ctl::flux_reference(p, f, 0.5f, v_mag, v_max, 0.4f), 0.4f, 1e-6f);
   EXPECT_NEAR(f.trim, -0.2f, 1e-6f);
-  // Release: |v| = 0.5 leaves 0.48 of margin; the trim rises at trim_release_step per call, a
-  // tenth of the weakening rate.
-  for (int k = 1; k <= 50; ++k) {
-    afo::ctl::flux_reference(p, f, 0.5f, 0.5f, v_max, 0.4f);
-    ASSERT_NEAR(f.trim, -0.2f + 0.0002f * 0.48f * static_cast<float>(k), 1e-6f);
-  }
+  // Release: |v| = 0.5 leaves 0.48 of margin.
   for (int k = 0; k < 100000; ++k) afo::ctl::flux_reference(p, f, 0.5f, 0.5f, v_max, 0.4f);
   EXPECT_FLOAT_EQ(f.trim, 0.0f);
   EXPECT_FLOAT_EQ(afo::ctl::flux_reference(p, f, 0.5f, 0.5f, v_max, 0.4f), 0.6f);
 }
 
-}  // namespace
-
-namespace {
-// A torque current held at its voltage bound weakens the flux even while |v| reads inside the
-// margin (a transient below the steady bound): at the rate of |v| on the circle, (0.98 - 1) v_max
-// per call; without the flag the same |v| releases nothing (trim already 0) or raises the flux.
-TEST(FluxReference, ATorqueCurrentAtItsVoltageBoundWeakensTheFlux) {
-  const FluxReferenceParams<float> p = params();
-  FluxReferenceState<float> s;
-  s.torque_limited = true;
-  for (int k = 1; k <= 20; ++k) {
-    afo::ctl::flux_reference(p, s, 0.5f, 0.5f, 1.0f, 0.0f);
-    ASSERT_NEAR(s.trim, -0.002f * 0.02f * static_cast<float>(k), 1e-7f);
-  }
-  const float trim = s.trim;
-  s.torque_limited = false;
-  afo::ctl::flux_reference(p, s, 0.5f, 0.5f, 1.0f, 0.0f);
-  EXPECT_GT(s.trim, trim);  // released again, at the release gain
-}
 }  // namespace

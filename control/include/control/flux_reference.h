@@ -7,9 +7,7 @@
 // inverter can produce; omega_fw is designed at init from the steady-state stator voltage at
 // rated flux and the design torque (docs/equations.md). A slow voltage-feedback loop trims the
 // flux further when the current controller still runs out of voltage (parameter error, low DC
-// link), and releases it again, more slowly, when voltage is available: a release raises the
-// magnetising current (and so |v|) at once, while a dip of |v| may last only as long as a torque
-// transient (docs/equations.md 8.3).
+// link), and releases it again when voltage is available.
 #include "numeric/scalar.h"
 
 namespace afo {
@@ -21,17 +19,13 @@ struct FluxReferenceParams {
   T min_flux;         // floor [pu]
   T omega_fw;         // field-weakening start, electrical [pu]
   T trim_gain_step;   // voltage-loop integral gain times the step [flux pu per voltage pu]
-  T trim_release_step;  // the same while the trim releases (voltage to spare), <= trim_gain_step
   T voltage_margin;   // target |v| as a fraction of the available circle
 };
 
 template <typename T>
 struct FluxReferenceState {
   T trim;  // <= 0, flux reduction from the voltage loop [pu]
-  // Set by the caller: the last torque current was held at a voltage-limited bound
-  // (voltage_limit.h), so the flux is above what the voltage allows for the torque asked.
-  bool torque_limited;
-  FluxReferenceState() : trim(T(0.0f)), torque_limited(false) {}
+  FluxReferenceState() : trim(T(0.0f)) {}
 };
 
 // omega_e: stator frequency estimate [pu]; v_mag / v_max: last voltage command and the circle;
@@ -43,16 +37,10 @@ inline T flux_reference(const FluxReferenceParams<T>& p, FluxReferenceState<T>& 
   T lam = p.rated_flux;
   if (w > p.omega_fw) lam = num::div(p.rated_flux * p.omega_fw, w);
   const T lowest = num::min_of(num::max_of(floor, p.min_flux), p.rated_flux);
-  T voltage_error = p.voltage_margin * v_max - v_mag;  // < 0: out of voltage
-  // A torque current held at its voltage limit is out of voltage whatever |v| reads (the limit is
-  // the steady-state bound, below the circle in a transient): weaken as at the circle. Releasing
-  // there raised the flux until the magnetising current alone took the voltage and the
-  // voltage-limited torque was zero (docs/equations.md 8.3).
-  if (s.torque_limited) voltage_error = num::min_of(voltage_error, (p.voltage_margin - T(1.0f)) * v_max);
+  const T voltage_error = p.voltage_margin * v_max - v_mag;  // < 0: out of voltage
   // The trim never takes the flux below the floor (it would only make the voltage worse).
   const T trim_min = num::min_of(lowest - lam, T(0.0f));
-  const T gain = voltage_error < T(0.0f) ? p.trim_gain_step : p.trim_release_step;
-  s.trim = num::clamp(s.trim + gain * voltage_error, trim_min, T(0.0f));
+  s.trim = num::clamp(s.trim + p.trim_gain_step * voltage_error, trim_min, T(0.0f));
   return num::max_of(lam + s.trim, lowest);
 }
 

@@ -264,9 +264,6 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
     iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
     iq_ref = num::clamp(iq_ref, iq_lo, iq_hi);
   }
-  // The torque current at a bound the voltage sets (not the current limit): the flux trim weakens.
-  s.flux_ref_state.torque_limited = p.mode != kModeCurrent && ((iq_hi < iq_current_max && !(iq_ref < iq_hi)) ||
-                                                               (-iq_lo < iq_current_max && !(iq_ref > iq_lo)));
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
   if (protection::open_phase_check(p, s, unit, loop_limited)) return false;

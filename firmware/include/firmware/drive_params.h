@@ -74,8 +74,6 @@ struct DriveParams {
 
 // Flux-trim integral gain times the rotor time constant (see make_drive_params).
 const float kFluxTrimGainTr = 2.5f;
-// The trim's release gain as a fraction of its weakening gain (see make_drive_params).
-const float kFluxTrimRelease = 0.3f;
 
 namespace detail {
 // Steady-state stator voltage magnitude in the field frame at rated flux lam, torque te and
@@ -174,15 +172,6 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   // rated load and speed; 0.82 / T_r stopped that but left the 18.5 and 75 kW motors 14..20 rad/s
   // short at 1.5 x rated speed.
   p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h);
-  // The release is slower (0.3 x, 0.75 / T_r): releasing raises the magnetising current, and with
-  // it |v|, at once, while the dip of |v| that lets it release may only be a torque transient. At
-  // the end of the zoo's field-weakening ramp (motors/krause_2p2kw.toml, 1.5 x rated speed) the
-  // speed overshoot's torque dip released the flux at the weakening rate from 0.26 to 0.30 Wb in
-  // 40 ms: the magnetising current alone then took the whole voltage, the voltage-limited torque
-  // was zero and the drive lost the speed (78 rad/s short). Released at 0.75 / T_r the flux
-  // settles on the voltage target (docs/equations.md 8.3; with drive.h marking a torque current at
-  // its voltage bound, flux_reference.h).
-  p.flux_ref.trim_release_step = T(kFluxTrimRelease * kFluxTrimGainTr / t_r * h);
   p.flux_ref.omega_fw = T(w_lo / b.speed);
 
   const float l_to_pu = b.current / b.flux;

@@ -130,7 +130,6 @@ std::vector<FixedPointIssue> fixed_point_quantities(const afo::fw::DriveConfig& 
   add_cl("slip gain (Lm / T_r I_b / (psi_b omega_b), pu)", p.flux_model.slip_gain, {i_fs, rr});
   add_cl("minimum model flux (pu)", p.flux_model.min_flux, {flux});
   add_cl("field-weakening trim gain per step", p.flux_ref.trim_gain_step, {pwm});
-  add_cl("field-weakening trim release gain per step", p.flux_ref.trim_release_step, {pwm});
   add_cl("field-weakening speed (pu)", p.flux_ref.omega_fw, {f_rated});
   add_cl("stator inductance omega_b Ls / Z_b (pu)", p.voltage_limit.ls, {i_fs, ls});
   add_cl("stator resistance for the voltage limit (pu)", p.voltage_limit.rs, {i_fs, rs});
