@@ -1,10 +1,10 @@
 # The motor zoo (tools/zoo, afodrive-zoo): the standard scenario set on three motors of motors/
 # (the paper's 250 W, a 2.2 kW and the largest, 75 kW) in both variants, and every injected
 # fault of docs/reliability.md moved to three zoo motors (the 2.2, 18.5 and 75 kW) and detected
-# within its documented time. CTest runs the 250 W and 2.2 kW cases only: the 18.5 and 75 kW
-# machines have iron loss, whose plant runs on CVODE at about 1x real time (9-15 min per case),
-# and the 75 kW cases do not pass yet (docs/results.md, "Motor zoo"); `test_zoo` runs them all
-# (docs/results.md gives the command). The whole zoo runs from one command (afodrive-zoo).
+# within its documented time. CTest runs the 250 W and 2.2 kW cases only: a case of the 18.5 or
+# 75 kW motor (iron loss) takes about 2 minutes, and their fault cases do not pass yet (the
+# plant's chattering guard stops three scenarios: docs/results.md, "Faults on the zoo's motors");
+# `test_zoo` runs them all (docs/results.md gives the command). The whole zoo runs from one command (afodrive-zoo).
 add_executable(test_zoo test_zoo.cpp test_zoo_faults.cpp)
 target_link_libraries(test_zoo PRIVATE afo_zoo GTest::gtest_main afo_warnings)
 target_compile_definitions(test_zoo PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
