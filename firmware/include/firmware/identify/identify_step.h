@@ -9,12 +9,6 @@
 
 namespace afo {
 namespace fw {
-
-template <typename T>
-struct DriveState;
-template <typename T>
-struct DriveParams;
-
 namespace identify {
 
 inline void identify_start(IdentifyState& id) {
