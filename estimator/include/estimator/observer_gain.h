@@ -42,8 +42,8 @@ struct ObserverGainPlan {
   T h1;            // H1 h (per unit)
   T k2_per_w;      // K2 = k2_per_w * w_r,  w_r = electrical angle per step
   T d;             // d = K1 + n H1 - gamma (per step); 0 leaves H2 = -K2/n (no stabilisation)
+  T c;            // c = gamma - K1 + 1/(sigma T_r) (per step); rho = -d / c
   T tr_over_h_128; // T_r / (128 h)
-  T inv_rho;       // 1/rho of the underlying pole placement, c/(-d)
   T slip_margin;   // m * slip_max * h [rad per step]
   T inv_n;
 };
@@ -52,7 +52,6 @@ struct ObserverGainPlan {
 template <typename T>
 ObserverGainPlan<T> plan_observer_gain(const ObserverModel<T>& m, T rs_pu, T k, T slip_margin_step) {
   ObserverGainPlan<T> g;
-  const T zero = T(0.0f);
   const T one = T(1.0f);
   g.inv_n = m.inv_n;
   g.tr_over_h_128 = m.tr_over_h_128;
@@ -66,17 +65,34 @@ ObserverGainPlan<T> plan_observer_gain(const ObserverModel<T>& m, T rs_pu, T k, 
   const T d = g.k1 + m.n * g.h1 - gamma;
   const T c = gamma - g.k1 + m.inv_sigma_tr;
   g.d = d;
-  g.inv_rho = d < zero ? num::div(c, -d) : zero;
+  g.c = c;
   return g;
 }
 
-// beta of the stabilised design at electrical angle per step w_r (see the header comment).
+// beta of the stabilised design at electrical angle per step w_r (see the header comment):
+// 1 up to the slip margin m, then clamp(1 - (1 - m / |w_r|) / rho, 0, 1) with 1 / rho = c / (-d)
+// (d < 0; d >= 0 has no regenerating band: beta = 1). The reference form of the weight; the gain
+// uses the product d beta w_r below, which needs no division.
 template <typename T>
 inline T stabilisation_weight(const ObserverGainPlan<T>& g, T w_r) {
   const T w = num::abs(w_r);
-  if (!(w > g.slip_margin)) return T(1.0f);
+  if (!(w > g.slip_margin) || !(g.d < T(0.0f))) return T(1.0f);
   const T rho_needed = T(1.0f) - num::div(g.slip_margin, w);
-  return num::clamp(T(1.0f) - rho_needed * g.inv_rho, T(0.0f), T(1.0f));
+  return num::clamp(T(1.0f) - rho_needed * num::div(g.c, -g.d), T(0.0f), T(1.0f));
+}
+
+// d beta(w_r) w_r without a division: for d < 0 and |w_r| > m, multiplying
+// beta = clamp(1 + (1 - m / |w_r|) c / d, 0, 1) by d |w_r| (< 0, which turns the clamp around) gives
+//   d beta |w_r| = clamp((d + c) |w_r| - c m, d |w_r|, 0),
+// the same value to rounding (docs/equations.md 7.3); the sign of w_r is applied after.
+template <typename T>
+inline T weighted_d_w(const ObserverGainPlan<T>& g, T w_r) {
+  const T zero = T(0.0f);
+  const T w = num::abs(w_r);
+  const T dw = g.d * w;
+  T y = dw;
+  if (w > g.slip_margin && g.d < zero) y = num::clamp((g.d + g.c) * w - g.c * g.slip_margin, dw, zero);
+  return w_r < zero ? -y : y;
 }
 
 // The gain at the present speed estimate; w_r = omega_r_hat h [rad electrical per step].
@@ -84,9 +100,10 @@ template <typename T>
 ObserverGain<T> observer_gain(const ObserverGainPlan<T>& g, T w_r) {
   ObserverGain<T> out;
   const T k2 = g.k2_per_w * w_r;
-  // T_r d w_r / h formed as (T_r / 128 h)(128 d w_r): T_r d / h alone leaves Q27's range for k > 2.
-  const T trdw = g.tr_over_h_128 * num::times_int(g.d * w_r, 128);
-  const T h2 = (trdw * stabilisation_weight(g, w_r) - k2) * g.inv_n;
+  // T_r d beta w_r / h formed as (T_r / 128 h)(128 d beta w_r): T_r d / h alone leaves Q27's
+  // range for k > 2.
+  const T trdw = g.tr_over_h_128 * num::times_int(weighted_d_w(g, w_r), 128);
+  const T h2 = (trdw - k2) * g.inv_n;
   out.current_row = num::Complex<T>(g.k1, k2);
   out.flux_row = num::Complex<T>(g.h1, h2);
   return out;
