@@ -108,13 +108,27 @@ inline ModulatorOutput<T> modulate(const ModulatorParams<T>& p, const num::Compl
   const T d_a = T(0.5f) + (v_a - offset) * inv_vdc;
   const T d_b = T(0.5f) + (v_b - offset) * inv_vdc;
   const T d_c = T(0.5f) + (v_c - offset) * inv_vdc;
+  out.loss = clarke(loss[0], loss[1], loss[2]);
+  // The largest duty is 1/2 + spread / 2 and the smallest 1/2 - spread / 2: all three lie in
+  // [0, 1] when the leg voltages span at most V_dc (to rounding), the linear range, where nothing
+  // is clamped and the legs give exactly what was asked: v_ref plus the compensation, minus the
+  // loss the hardware causes, i.e. v_ref (the zero sequence cancels in the Clarke transform).
+  // One test instead of three clamps; a NaN takes the clamping branch.
+  const T spread = (v_max - v_min) * inv_vdc;
+  if (spread <= T(1.0f)) {
+    out.duty[0] = d_a;
+    out.duty[1] = d_b;
+    out.duty[2] = d_c;
+    out.clipped = false;
+    out.v_applied = v_ref;
+    return out;
+  }
   out.duty[0] = num::clamp(d_a, T(0.0f), T(1.0f));
   out.duty[1] = num::clamp(d_b, T(0.0f), T(1.0f));
   out.duty[2] = num::clamp(d_c, T(0.0f), T(1.0f));
   out.clipped = !(out.duty[0] == d_a && out.duty[1] == d_b && out.duty[2] == d_c);
   // Average leg voltages relative to the DC midpoint, minus the loss the hardware will cause
   // (the Clarke transform is linear: the loss vector is subtracted once).
-  out.loss = clarke(loss[0], loss[1], loss[2]);
   out.v_applied = clarke((out.duty[0] - T(0.5f)) * vdc, (out.duty[1] - T(0.5f)) * vdc, (out.duty[2] - T(0.5f)) * vdc) - out.loss;
   return out;
 }
