@@ -67,10 +67,6 @@ struct ObserverInputs {
   T stator_frequency;         // omega_e, for the Rs-adaptation gate [pu]
   bool adapt_speed;
   bool adapt_rs;
-  // Form the Rs law's projection (RsProjection) in this step; otherwise the one of an earlier
-  // step is used. The firmware sets it once per slow-task period; true (every step) by default.
-  bool rs_refresh;
-  ObserverInputs() : torque_current(T(0.0f)), stator_frequency(T(0.0f)), adapt_speed(false), adapt_rs(false), rs_refresh(true) {}
 };
 
 template <typename T>
@@ -80,7 +76,6 @@ struct ObserverState {
   num::Complex<T> error;    // last i - i_hat [pu]
   SpeedAdaptationState<T> speed;
   RsAdaptationState<T> rs;
-  RsProjection<T> rs_projection;  // the Rs law's coefficients at the operating point (derived data)
   EstimatorFault fault;
   T innovation_ratio_sq;   // filtered |i - i_hat|^2 / |i|^2
   int32_t divergence_count;
@@ -161,10 +156,9 @@ inline num::Complex<T> scaled(const num::Complex<T>& z) {
   if (scale == 1) return z;
   return num::Complex<T>(num::times_int(z.re, scale), num::times_int(z.im, scale));
 }
-// q = (f22 - j w_e) n + f12 (scaled) is returned in `q`: the speed direction is u = j lam_hat q.
 template <typename T>
 inline RsErrorDirections<T> rs_error_directions(const ObserverParams<T>& p, const ObserverMatrix<T>& f,
-                                                const ObserverState<T>& s, T omega_e, num::Complex<T>& q) {
+                                                const ObserverState<T>& s, T omega_e) {
   const ObserverModel<T>& m = p.model;
   const num::Complex<T> jwe(T(0.0f), omega_e * m.speed_to_step);
   // times_int: 16 itself is outside Q27's range [-16, 16).
@@ -173,31 +167,11 @@ inline RsErrorDirections<T> rs_error_directions(const ObserverParams<T>& p, cons
   const num::Complex<T> f12 = scaled(f.f12);
   const num::Complex<T> f21 = scaled(f.f21);
   RsErrorDirections<T> d;
-  q = d22 * m.n + f12;
   d.det = a * d22 - f12 * f21;                               // S^2 D
-  d.u = num::mul_j(s.lam_hat * q);                           // S u / (omega_b h)
+  d.u = num::mul_j(s.lam_hat * (d22 * m.n + f12));           // S u / (omega_b h)
   d.v = d22 * s.i_hat;                                       // S v / (h / L_sigma)
   d.v_scale = num::times_int(m.rs_to_gamma, RsDirectionScale<T>::value);                        // cross(u, D e) / cross(u, v) = cross(d.u, d.det e) / (d.v_scale cross(d.u, d.v))
   return d;
-}
-template <typename T>
-inline RsErrorDirections<T> rs_error_directions(const ObserverParams<T>& p, const ObserverMatrix<T>& f,
-                                                const ObserverState<T>& s, T omega_e) {
-  num::Complex<T> q;
-  return rs_error_directions(p, f, s, omega_e, q);
-}
-// The rotation-invariant coefficients of the decoupled law at the present estimates (RsProjection).
-template <typename T>
-inline RsProjection<T> rs_projection(const ObserverParams<T>& p, const ObserverMatrix<T>& f, const ObserverState<T>& s,
-                                     T omega_e) {
-  num::Complex<T> q;
-  const RsErrorDirections<T> d = rs_error_directions(p, f, s, omega_e, q);
-  RsProjection<T> pr;
-  pr.numerator = num::mul_j(q) * num::conj(d.det);
-  pr.denominator = d.v_scale * num::cross(d.u, d.v);
-  pr.conditioned = rs_well_conditioned(p.rs, d);
-  pr.valid = true;
-  return pr;
 }
 
 // The model part of F alone, A_hat(omega_hat, Rs_hat) per step (eq. (4) without the gain): its
@@ -253,16 +227,10 @@ struct ProductLaws {
   }
   void rs_update(const ObserverParams<T>& p, ObserverState<T>& s, const detail::ObserverMatrix<T>& f,
                  const ObserverInputs<T>& in, T speed_change) const {
-    // rs_adaptation_step with the projection (RsProjection) formed only while the gates are on,
-    // and only in the steps that ask for it (in.rs_refresh); a projection formed before the gates
-    // last closed is not used.
+    // rs_adaptation_step with the error directions formed only while the gates are on.
     T rs_error = T(0.0f);
-    if (rs_adaptation_gate(p.rs, s.rs, in.adapt_rs, in.torque_current, in.stator_frequency, speed_change)) {
-      if (in.rs_refresh) s.rs_projection = detail::rs_projection(p, f, s, in.stator_frequency);
-      rs_error = rs_error_projected(s.rs, s.error, s.lam_hat, s.rs_projection);
-    } else {
-      s.rs_projection.valid = false;
-    }
+    if (rs_adaptation_gate(p.rs, s.rs, in.adapt_rs, in.torque_current, in.stator_frequency, speed_change))
+      rs_error = rs_error_decoupled(p.rs, s.rs, s.error, detail::rs_error_directions(p, f, s, in.stator_frequency));
     rs_adaptation_apply(p.rs, s.rs, rs_error);
   }
 };

@@ -42,7 +42,7 @@ struct ObserverGainPlan {
   T h1;            // H1 h (per unit)
   T k2_per_w;      // K2 = k2_per_w * w_r,  w_r = electrical angle per step
   T d;             // d = K1 + n H1 - gamma (per step); 0 leaves H2 = -K2/n (no stabilisation)
-  T c;            // c = gamma - K1 + 1/(sigma T_r) (per step); rho = -d / c
+  T c;             // c = gamma - K1 + 1/(sigma T_r) (per step); rho = -d / c
   T tr_over_h_128; // T_r / (128 h)
   T slip_margin;   // m * slip_max * h [rad per step]
   T inv_n;

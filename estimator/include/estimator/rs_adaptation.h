@@ -100,13 +100,14 @@ inline void rs_adaptation_apply(const RsAdaptationParams<T>& p, RsAdaptationStat
 }
 
 // Whether the projection is well conditioned: |sin angle(g_w, g_R)| = |cross(u, v)| / (|u| |v|)
-// above p.min_sin_angle. Scale invariant, and formed from magnitudes rather than their squares so
-// that it keeps its resolution in fixed point.
+// above p.min_sin_angle, compared as squares (no root: a Q-format one costs about 200
+// instructions). Scale invariant. In the estimator group's Q26 (LSB 1.5e-8) the squared sides keep
+// two digits down to |u| |v| = 1e-3 (the directions are scaled to O(1) in rs_error_directions),
+// enough for a threshold.
 template <typename T>
 inline bool rs_well_conditioned(const RsAdaptationParams<T>& p, const RsErrorDirections<T>& dir) {
-  const T su = num::sqrt(num::norm2(dir.u));
-  const T sv = num::sqrt(num::norm2(dir.v));
-  return num::abs(num::cross(dir.u, dir.v)) > p.min_sin_angle * su * sv;
+  const T across = num::cross(dir.u, dir.v);
+  return across * across > (p.min_sin_angle * p.min_sin_angle) * (num::norm2(dir.u) * num::norm2(dir.v));
 }
 
 // The decoupled estimate of Rs - Rs_hat from the current error e = i - i_hat and the directions
@@ -115,33 +116,6 @@ template <typename T>
 inline T rs_error_decoupled(const RsAdaptationParams<T>& p, RsAdaptationState<T>& s, const num::Complex<T>& e,
                             const RsErrorDirections<T>& dir) {
   if (rs_well_conditioned(p, dir)) return num::div(num::cross(dir.u, dir.det * e), dir.v_scale * num::cross(dir.u, dir.v));
-  s.active = false;
-  return T(0.0f);
-}
-
-// The same estimate in a form whose coefficients do not rotate (docs/equations.md section 5). The
-// speed direction is u = j lam_hat q (q = (f22 - j w_e) n + f12, scaled): with cross(a, b) =
-// Im(a conj(b)),
-//   cross(u, D e) = Im(K lam_hat conj(e)),  K = j q conj(D),
-// and cross(u, v) and the condition are invariant under the rotation of lam_hat and i_hat at
-// the stator frequency. K, the denominator and the condition depend only on the operating point
-// (speed, Rs_hat, w_e, the load angle between lam_hat and i_hat), so the firmware forms them once
-// per slow-task period (firmware/drive.h) and only the numerator's rotating part every ISR.
-template <typename T>
-struct RsProjection {
-  num::Complex<T> numerator;  // K
-  T denominator;              // v_scale cross(u, v)
-  bool conditioned;           // rs_well_conditioned
-  bool valid;                 // formed while the gates have been on
-  RsProjection() : denominator(T(1.0f)), conditioned(false), valid(false) {}
-};
-
-// The decoupled estimate from a projection; clears s.active where it is ill-conditioned or not
-// formed yet.
-template <typename T>
-inline T rs_error_projected(RsAdaptationState<T>& s, const num::Complex<T>& e, const num::Complex<T>& lam_hat,
-                            const RsProjection<T>& pr) {
-  if (pr.valid && pr.conditioned) return num::div((pr.numerator * (lam_hat * num::conj(e))).im, pr.denominator);
   s.active = false;
   return T(0.0f);
 }

@@ -224,7 +224,6 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // cent low and the rotor turning; none with this rule.)
   oin.adapt_speed = !magnetising || p.mode != kModeSensorless;
   oin.adapt_rs = cmd.rs_adaptation && !magnetising;
-  oin.rs_refresh = slow_task_runs(p, slot, kSlowTaskRsProjection);
   est::observer_step_with(laws, p.observer, s.observer, oin);
   if (protection::estimator_check(s)) return false;
   if (protection::rs_clamp_check(p, s, oin.adapt_rs)) return false;

@@ -28,14 +28,12 @@ enum SlowTask {
   kSlowTaskLimits = 1,     // flux reference with field weakening, voltage and current limits of i_q
   kSlowTaskBalance = 2,    // current-sensor gain mismatch
   kSlowTaskOpenPhase = 3,  // the open-phase rule (protection/open_phase.h)
-  kSlowTaskRsProjection = 4,  // the coefficients of the observer's Rs law (est::RsProjection)
-  kSlowTaskCount = 5
+  kSlowTaskCount = 4
 };
 // The slot of each task in a period of four ISRs; with N below four, slot mod N. (The observer's Rs
-// law itself stays at the full rate: subsampled, with its gain for the period, its estimate's noise
-// doubled at N = 4, and the low-speed speed estimate with it. Only its coefficients, which depend on
-// the operating point, are formed at the slow rate, in the slot of the lightest task.)
-const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 3, 2};
+// law stays at the full rate: subsampled, with its gain for the period, its estimate's noise doubled
+// at N = 4, and the low-speed speed estimate with it.)
+const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 3};
 
 template <typename T>
 struct DriveParams {
