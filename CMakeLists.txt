@@ -6,6 +6,10 @@ project(afodrive VERSION 0.1.0 LANGUAGES C CXX)
 
 option(AFO_HOST_TOOLS "Build host plant, tools and tests (off for target builds)" ON)
 option(AFO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The fuzz targets are built with clang's sanitizers whatever the preset, and the Cortex-M4F images
+# are not instrumented: the sanitizer preset turns both off rather than build and run them twice.
+option(AFO_FUZZ "Build the libFuzzer targets (clang) and run them in the test suite" ON)
+option(AFO_PIL "Build the Cortex-M4F images and run the processor-in-the-loop tests (QEMU)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AfoWarnings)

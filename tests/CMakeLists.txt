@@ -21,4 +21,8 @@ foreach(d config plant design numeric estimator control firmware trace hil regre
 endforeach()
 
 # Fuzz targets for the input parsers, built with clang.
-include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake)
+if(AFO_FUZZ)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake)
+else()
+  message(STATUS "fuzz targets: not built (AFO_FUZZ=OFF)")
+endif()

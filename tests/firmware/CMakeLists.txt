@@ -38,20 +38,27 @@ set_tests_properties(firmware_rules_accepts_allowed_constructs PROPERTIES PASS_R
 
 # The compiler's share: the flags of the target-code compile checks (afo_target_language,
 # afo_target_warnings) reject each fixture of fixtures/compile_fail with the message its first line
-# names.
+# names (g++ for the release preset, clang for the sanitizer preset: a line may name one message per
+# compiler, `"A" (g++) or "B" (clang)`; the compiler's error must carry one of them).
 file(GLOB compile_fail_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/compile_fail/*.cpp)
 foreach(fixture IN LISTS compile_fail_fixtures)
   file(STRINGS ${fixture} head LIMIT_COUNT 1)
-  if(NOT head MATCHES "must not compile: \"([^\"]+)\"")
+  if(NOT head MATCHES "must not compile: (\"[^\"]+\".*)$")
     message(FATAL_ERROR "${fixture}:1: the first line must say: must not compile: \"MESSAGE\"")
   endif()
-  set(expected "${CMAKE_MATCH_1}")
+  string(REGEX MATCHALL "\"[^\"]+\"" quoted "${CMAKE_MATCH_1}")
+  set(alternatives "")
+  foreach(q IN LISTS quoted)
+    string(REGEX REPLACE "^\"(.*)\"$" "\\1" message "${q}")
+    string(REGEX REPLACE "([.+*?()^$-])" "\\\\\\1" message_re "${message}")
+    list(APPEND alternatives "${message_re}")
+  endforeach()
+  list(JOIN alternatives "|" message_re)
   get_filename_component(name ${fixture} NAME_WE)
   add_test(NAME firmware_rules_compiler_rejects_${name}
     COMMAND ${CMAKE_CXX_COMPILER} -fsyntax-only
             "$<TARGET_PROPERTY:afo_target_language,INTERFACE_COMPILE_OPTIONS>"
             "$<TARGET_PROPERTY:afo_target_warnings,INTERFACE_COMPILE_OPTIONS>" ${fixture}
     COMMAND_EXPAND_LISTS)
-  string(REGEX REPLACE "([.+*?()^$-])" "\\\\\\1" message_re "${expected}")
-  set_tests_properties(firmware_rules_compiler_rejects_${name} PROPERTIES PASS_REGULAR_EXPRESSION "error:.*${message_re}")
+  set_tests_properties(firmware_rules_compiler_rejects_${name} PROPERTIES PASS_REGULAR_EXPRESSION "error:.*(${message_re})")
 endforeach()

@@ -27,7 +27,10 @@ namespace {
 using afo::fw::ConfigField;
 using afo::fw::DriveConfig;
 
-// Number of members of an aggregate (brace-initialisable from N convertible values).
+// Number of members of an aggregate (brace-initialisable from N convertible values). The probe
+// leaves members out on purpose: clang warns about it even in the unevaluated context.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 struct AnyValue {
   template <typename X>
   operator X() const;
@@ -45,6 +48,7 @@ constexpr size_t member_count() {
   if constexpr (brace_init<T, A..., AnyValue>(0)) return member_count<T, A..., AnyValue>();
   else return sizeof...(A);
 }
+#pragma GCC diagnostic pop
 
 struct CountByTable {
   std::vector<std::pair<std::string, int>> counts;

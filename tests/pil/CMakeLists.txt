@@ -2,6 +2,17 @@
 # compares host closed loop, host replay and the Cortex-M4F image under QEMU, and afo-pil-bench.
 set(AFO_PIL_INCLUDE ${CMAKE_SOURCE_DIR}/hal/cortex_m/include)
 
+# The recorder is compiled here (it is a source of hal/host; afo_hal_host may list it too).
+add_library(afo_pil_recorder STATIC ${CMAKE_SOURCE_DIR}/hal/host/src/isr_recorder.cpp)
+target_include_directories(afo_pil_recorder PUBLIC ${AFO_PIL_INCLUDE})
+target_link_libraries(afo_pil_recorder PUBLIC afo_hal_host PRIVATE afo_warnings)
+
+# Without AFO_PIL (the sanitizer preset) only the recorder is built: other tests record with it.
+if(NOT AFO_PIL)
+  message(STATUS "PIL tests and afo-pil-bench: not built (AFO_PIL=OFF)")
+  return()
+endif()
+
 add_executable(afo-pil-replay-host ${CMAKE_CURRENT_LIST_DIR}/host_replay_main.cpp)
 target_include_directories(afo-pil-replay-host PRIVATE ${AFO_PIL_INCLUDE})
 target_link_libraries(afo-pil-replay-host PRIVATE afo_firmware afo_warnings)
@@ -10,11 +21,6 @@ add_executable(afo-pil-replay-host-fixed ${CMAKE_CURRENT_LIST_DIR}/host_replay_m
 target_include_directories(afo-pil-replay-host-fixed PRIVATE ${AFO_PIL_INCLUDE})
 target_compile_definitions(afo-pil-replay-host-fixed PRIVATE AFO_SCALAR_FIXED=1)
 target_link_libraries(afo-pil-replay-host-fixed PRIVATE afo_firmware afo_warnings)
-
-# The recorder is compiled here (it is a source of hal/host; afo_hal_host may list it too).
-add_library(afo_pil_recorder STATIC ${CMAKE_SOURCE_DIR}/hal/host/src/isr_recorder.cpp)
-target_include_directories(afo_pil_recorder PUBLIC ${AFO_PIL_INCLUDE})
-target_link_libraries(afo_pil_recorder PUBLIC afo_hal_host PRIVATE afo_warnings)
 
 # The Cortex-M4F image, cross-built as an external project when the toolchain is installed.
 find_program(AFO_ARM_GXX_HOST_SIDE arm-none-eabi-g++)

@@ -49,7 +49,7 @@ inline void current_balance_update(const CurrentBalanceParams<T>& p, CurrentBala
                                    const num::Complex<T>& i_ab) {
   if (!p.enabled) return;
   const T z = i[0] + i[1] + i[2];
-  const T r = z - (s.c.re * i_ab.re - s.c.im * i_ab.im + s.z0) * T(1.0f / kCurrentBalanceScale);
+  const T r = z - (s.c.re * i_ab.re - s.c.im * i_ab.im + s.z0) * T(1.0f / static_cast<float>(kCurrentBalanceScale));
   s.z0 = s.z0 + p.offset_step * r;
   const T n2 = num::norm2(i_ab);
   if (n2 < p.min_current_sq) return;
@@ -66,7 +66,7 @@ template <typename T>
 inline num::Complex<T> current_balance_correct(const CurrentBalanceParams<T>& p, const CurrentBalanceState<T>& s,
                                                const num::Complex<T>& i_ab) {
   if (!p.enabled || !s.significant) return i_ab;
-  const T third = T(1.0f / (3.0f * kCurrentBalanceScale));  // c / 3 with c held scaled
+  const T third = T(1.0f / (3.0f * static_cast<float>(kCurrentBalanceScale)));  // c / 3 with c held scaled
   return num::Complex<T>(i_ab.re - third * (s.c.re * i_ab.re + s.c.im * i_ab.im),
                          i_ab.im - third * (s.c.im * i_ab.re - s.c.re * i_ab.im));
 }
