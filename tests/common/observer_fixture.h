@@ -70,6 +70,7 @@ inline est::ObserverParams<float> observer_params() {
   const double i_rated_torque = 1.5 / (1.5 * kPolePairs * (kLm / kLr) * 0.85);  // [A]
   p.rs.min_torque_current = static_cast<float>(0.1 * i_rated_torque / kCurrentBase);
   p.rs.min_stator_frequency = static_cast<float>(1.0 / kSpeedBase);
+  p.rs.max_stator_frequency = static_cast<float>(245.0 / kSpeedBase);  // the product rule on this motor
   const double i_mag = 0.85 / kLm / kCurrentBase;
   p.rs.max_speed_change = static_cast<float>(20.0 * kPolePairs / kSpeedBase * kStep);
   p.rs.change_filter = static_cast<float>(kStep / 0.02);

@@ -24,6 +24,7 @@ RsAdaptationParams<float> params() {
   p.rs_max = 1.0f;
   p.min_torque_current = 0.05f;
   p.min_stator_frequency = 0.01f;
+  p.max_stator_frequency = 2.0f;
   p.max_speed_change = 1e-3f;
   p.change_filter = 0.5f;
   return p;
@@ -94,6 +95,7 @@ TEST(DecoupledLaw, FreezesWhenUnidentifiableOrOutsideTheGates) {
                         {"switched off", good, false, 0.2f, 0.1f, 0.0f},
                         {"no torque current", good, true, 0.04f, 0.1f, 0.0f},
                         {"no stator frequency", good, true, -0.2f, -0.009f, 0.0f},
+                        {"stator frequency above the upper gate", good, true, 0.2f, -2.01f, 0.0f},
                         {"accelerating", good, true, 0.2f, 0.1f, 2.1e-3f}};
   for (const Gate& gate : gates) {
     RsAdaptationState<float> s;
@@ -111,6 +113,9 @@ TEST(DecoupledLaw, FreezesWhenUnidentifiableOrOutsideTheGates) {
   afo::est::rs_adaptation_reset(s, 0.5f);
   afo::est::rs_adaptation_step(p, s, error_for(good, 0.0f, 0.05f), true, -0.2f, -0.1f,
                                directions(good), 0.0f);
+  EXPECT_TRUE(s.active);
+  // ... and just below the upper stator-frequency gate.
+  afo::est::rs_adaptation_step(p, s, error_for(good, 0.0f, 0.05f), true, 0.2f, -1.99f, directions(good), 0.0f);
   EXPECT_TRUE(s.active);
 }
 

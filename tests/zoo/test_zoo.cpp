@@ -45,6 +45,23 @@ TEST_P(Zoo, StandardSetMeetsTheLimitsWithoutATrip) {
 INSTANTIATE_TEST_SUITE_P(Motors, Zoo, testing::Values("paper_250w", "generic_2p2kw", "chapman_75kw"),
                          [](const testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
 
+// The saturating motor's rated-load reversal (ideal): the observer's linear model is 8 % off the
+// plant's flux at rated speed, which the Rs law once read as an Rs error and ran Rs_hat into its
+// clamp, a false "Rs at clamp" trip (code 16) 1.6 s after reaching rated speed. The Rs
+// adaptation's upper stator-frequency gate (docs/equations.md 8.8) keeps it out of that band.
+TEST(ZooSaturating, RatedReversalDoesNotTrip) {
+  const std::string dir = afo::test::scratch_dir("afo_zoo_") + "/saturating";
+  const afo::zoo::MotorRatings m = afo::zoo::motor_ratings(afo::test::source_path("motors/motulator_2p2kw.toml"));
+  const afo::zoo::Case probe = afo::zoo::make_case(m, Kind::rated_reversal, Variant::ideal, 11, dir, 0.0);
+  const double t_mag = afo::host::load_scenario(probe.scenario_path).drive.control.magnetise_time;
+  const afo::zoo::Row r = afo::zoo::run_case(afo::zoo::make_case(m, Kind::rated_reversal, Variant::ideal, 11, dir, t_mag), false);
+  std::printf("%s\n", afo::zoo::markdown_row(r).c_str());
+  EXPECT_EQ(r.fault, 0) << r.error;
+  // The steady parts meet their limits (the zero crossing is the estimator's, docs/results.md).
+  EXPECT_LT(r.err_hat, r.limits.steady) << r.misses;
+  EXPECT_LT(r.track, r.limits.steady) << r.misses;
+}
+
 // The statistics see a defect: the same Fig. 14 case with the observer told a rotor resistance
 // 40 % high (a motor file known roughly) misses the zero-speed hold.
 TEST(ZooStatistics, AWrongMotorFileMissesTheHold) {

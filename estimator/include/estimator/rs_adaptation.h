@@ -38,6 +38,8 @@ struct RsAdaptationParams {
   T rs_max;
   T min_torque_current;   // |i_q| threshold [pu]
   T min_stator_frequency; // |omega_e| threshold [pu]
+  T max_stator_frequency; // ... and its upper bound [pu]: above it the Rs drop is too small a part of
+                          // the voltage for the law to tell it from an inductance error
   T max_speed_change;     // freeze while |filtered omega_hat change per step| exceeds this [pu]:
                           // both laws assume a quasi-steady state
   T change_filter;        // h / tau of that filter
@@ -74,7 +76,8 @@ struct RsErrorDirections {
   RsErrorDirections() : v_scale(T(1.0f)) {}
 };
 
-// The quasi-steady gates shared by every Rs law: load (|i_q|), a stator frequency away from zero,
+// The quasi-steady gates shared by every Rs law: load (|i_q|), a stator frequency away from zero
+// and below the band where the Rs drop is lost in the back-EMF (docs/equations.md 8.8),
 // and a speed estimate that is not accelerating (a low-pass of its signed change per step, so
 // that noise averages out). Updates the filter and s.active; returns s.active.
 template <typename T>
@@ -82,7 +85,8 @@ inline bool rs_adaptation_gate(const RsAdaptationParams<T>& p, RsAdaptationState
                                T torque_current, T stator_frequency, T speed_change) {
   s.speed_change = s.speed_change + p.change_filter * (speed_change - s.speed_change);
   s.active = enabled && num::abs(torque_current) > p.min_torque_current &&
-             num::abs(stator_frequency) > p.min_stator_frequency && !(num::abs(s.speed_change) > p.max_speed_change);
+             num::abs(stator_frequency) > p.min_stator_frequency && num::abs(stator_frequency) < p.max_stator_frequency &&
+             !(num::abs(s.speed_change) > p.max_speed_change);
   return s.active;
 }
 

@@ -108,6 +108,7 @@ inline void visit_config_fields(V& v, DriveConfig& c) {
   v(range("estimator", "rs_max_rel", "", 1.0f, 10.0f), e.rs_max_rel);
   v(non_negative("estimator", "rs_enable_torque_current", "A"), e.rs_enable_torque_current);
   v(non_negative("estimator", "rs_enable_stator_frequency", "rad/s"), e.rs_enable_stator_frequency);
+  v(positive("estimator", "rs_max_stator_frequency", "rad/s"), e.rs_max_stator_frequency);
   v(range("estimator", "rs_initial_rel", "", 0.1f, 10.0f), e.rs_initial_rel);
   v(positive("estimator", "rs_max_accel", "rad/s^2 mech"), e.rs_max_accel);
   v(range("estimator", "min_flux_rel", "", 0.0f, 1.0f), e.min_flux_rel);

@@ -53,6 +53,27 @@ inline int16_t slow_task_divisor(float pwm_frequency, float fastest_slow_pole) {
   if (!(n < static_cast<float>(kSlowTaskMaxDivisor))) return kSlowTaskMaxDivisor;
   return static_cast<int16_t>(n);
 }
+// The Rs adaptation's upper stator-frequency gate (docs/equations.md 8.8). The law sees Rs only
+// through the Rs drop Rs |i| in a stator voltage of about omega_e |lam|; an inductance error eps
+// (main-flux saturation, a magnetising inductance taken from a data sheet) puts an error of about
+// eps omega_e |lam| into the same voltage, which the law reads as an Rs error of
+//     dRs / Rs ~ eps omega_e |lam| / (Rs |i|).
+// Holding that below kRsGateErrorFraction for an inductance error of kRsGateInductanceError at the
+// rated point gives  omega_e < (fraction / eps) Rs |i_rated| / lam_rated  (5 x the frequency at
+// which the Rs drop equals the back-EMF). Measured on motulator_2p2kw (saturating, the observer's
+// flux 8 % below the plant's at rated speed): Rs_hat ran from nominal to its 2 x clamp at 315 rad/s,
+// where the formula gives dRs/Rs = 0.9. Above the gate Rs matters little to the speed estimate
+// (d omega_hat / d Rs_hat = Rr / (Lm^2 omega_e), docs/equations.md section 11): frozen there.
+const float kRsGateInductanceError = 0.1f;
+const float kRsGateErrorFraction = 0.5f;
+inline float rated_current(const MotorConfig& m) {
+  const float i_d = rated_magnetising_current(m);
+  const float i_q = m.rated_torque / torque_constant(m);
+  return num::sqrt(i_d * i_d + i_q * i_q);
+}
+inline float rs_max_stator_frequency(const MotorConfig& m) {
+  return kRsGateErrorFraction / kRsGateInductanceError * m.rs * rated_current(m) / m.rated_flux;
+}
 inline float quasi_steady_accel(const MotorConfig& m) {
   return kQuasiSteadyTorqueFraction * m.rated_torque / m.inertia;
 }
@@ -123,6 +144,7 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   est.rs_max_rel = 2.0f;
   est.rs_enable_torque_current = 0.1f * m.rated_torque / default_rules::torque_constant(m);
   est.rs_enable_stator_frequency = 1.0f;
+  est.rs_max_stator_frequency = default_rules::rs_max_stator_frequency(m);
   est.rs_initial_rel = 1.0f;
   est.rs_max_accel = default_rules::quasi_steady_accel(m);
   est.min_flux_rel = 0.2f;

@@ -78,6 +78,7 @@ struct EstimatorDesign {
   float rs_min_rel, rs_max_rel;       // clamp, relative to nominal Rs
   float rs_enable_torque_current;     // [A] |i_q| gate
   float rs_enable_stator_frequency;   // [rad/s elec] |omega_e| gate
+  float rs_max_stator_frequency;      // [rad/s elec] Rs adapts only while |omega_e| is below this
   float rs_initial_rel;               // observer's initial Rs relative to the motor file's
   float rs_max_accel;                 // [rad/s^2 mech] Rs adapts only while |d omega_hat/dt| is below
   float min_flux_rel;                 // adaptation starts above this fraction of rated flux

@@ -279,6 +279,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.observer.rs.rs_max = TE(om.rs_nominal * e.rs_max_rel);
   p.observer.rs.min_torque_current = TE(e.rs_enable_torque_current / b.current);
   p.observer.rs.min_stator_frequency = TE(e.rs_enable_stator_frequency / b.speed);
+  p.observer.rs.max_stator_frequency = TE(e.rs_max_stator_frequency / b.speed);
   const float max_flux = e.max_flux_rel * m.rated_flux / b.flux;
   p.observer.max_flux_sq = TE(max_flux * max_flux);
   p.observer.innovation_filter = TE(h / 0.02f);

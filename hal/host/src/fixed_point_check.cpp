@@ -166,6 +166,8 @@ std::vector<FixedPointIssue> fixed_point_quantities(const afo::fw::DriveConfig& 
   add_est("Rs adaptation clamp rs_min (pu)", p.observer.rs.rs_min, {i_fs, rs});
   add_est("Rs adaptation torque-current gate (pu)", p.observer.rs.min_torque_current, {i_fs, M("nameplate", "torque")});
   add_est("Rs adaptation stator-frequency gate (pu)", p.observer.rs.min_stator_frequency, {f_rated});
+  add_est("Rs adaptation stator-frequency upper gate (pu)", p.observer.rs.max_stator_frequency,
+      {S("estimator", "rs_max_stator_frequency"), f_rated});
   add_est("Rs adaptation speed-change gate per step (pu)", p.observer.rs.max_speed_change,
       {S("estimator", "rs_max_accel"), pwm, f_rated});
   add_est("Rs adaptation filter (h / 20 ms)", p.observer.rs.change_filter, {pwm});
