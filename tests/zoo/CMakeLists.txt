@@ -1,7 +1,8 @@
 # The motor zoo (tools/zoo, afodrive-zoo): the standard scenario set on three motors of motors/
 # (the paper's 250 W, a 2.2 kW and the largest, 75 kW) in both variants, and every injected
 # fault of docs/reliability.md moved to three zoo motors (the 2.2, 18.5 and 75 kW) and detected
-# within its documented time. CTest runs the 250 W and 2.2 kW cases only: a case of the 18.5 or
+# within its documented time; and the saturating 2.2 kW motor's rated reversal without a false
+# trip (ZooSaturating, ideal, about 50 s). CTest runs the 250 W and 2.2 kW cases only: a case of the 18.5 or
 # 75 kW motor (iron loss) takes about 2 minutes, and their fault cases do not pass yet (the
 # plant's chattering guard stops three scenarios: docs/results.md, "Faults on the zoo's motors");
 # `test_zoo` runs them all (docs/results.md gives the command). The whole zoo runs from one command (afodrive-zoo).
