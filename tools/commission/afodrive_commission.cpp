@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   std::printf("motor         %s (%s variant%s)\n", r.motor.c_str(), variant.c_str(), o.no_rotation ? ", no rotation" : "");
   std::printf("run           %.3f s simulated (standstill steps %.3f s), status %d%s\n", r.duration,
               r.standstill_duration, r.status,
-              r.status == 1 ? " (valid)" : r.status == 3 ? " (a level did not settle)" : "");
+              r.status == 1 ? " (valid)" : r.status == 3 ? " (a level did not settle)" : r.status == 5 ? " (AC fit failed)" : "");
   if (r.fault) std::printf("fault         code %d: the run tripped\n", r.fault);
   std::printf("\n| parameter | identified | true | error | limit | |\n|---|---|---|---|---|---|\n");
   for (const auto& c : r.rows) {
@@ -53,6 +53,9 @@ int main(int argc, char** argv) {
   std::printf("\nDC test levels (commanded voltage along the axis; docs/equations.md 13.1):\n");
   for (const auto& l : r.levels)
     std::printf("  %-7s I = %9.4f A   V = %9.4f V\n", l.axis == 0 ? "phase a" : "beta", l.current, l.voltage);
+  std::printf("\nAC test impedances along the beta axis (docs/equations.md 13.2):\n");
+  for (const auto& z : r.impedances)
+    std::printf("  %8.3f Hz   Z = %9.4f %+9.4fj ohm\n", z.omega / (2.0 * M_PI), z.re, z.im);
   std::printf("\n");
   for (const auto& n : r.not_identified) std::printf("| %s | not identified | | | | |\n", n.c_str());
   std::printf("\n");

@@ -24,6 +24,8 @@ Accuracy accuracy_for(Variant v) {
     a.rs_rel *= 0.25;
     a.inverter_rel *= 0.25;
     a.inverter_abs *= 0.25;
+    a.l_sigma_rel *= 0.25;
+    a.rr_rel *= 0.25;
   }
   return a;
 }
@@ -71,17 +73,32 @@ id::Nameplate nameplate_of(const afo::cfg::MotorParams& m) {
 // The motor file as identified: the input file's text with the identified values in place and
 // the inverter characteristic in its own table. Values the run does not identify stay as the
 // input file has them, marked so.
-void write_identified_file(const std::string& in_path, const std::string& out_path, const id::IdentifyResult& r, const std::vector<std::string>& not_identified) {
+// The T circuit written for the identified terminal values (docs/equations.md 13.2): the
+// transient inductance L_sgm and the referred rotor resistance R_R are what the standstill test
+// determines; with the believed Lm (the input file's: not identified at standstill) and equal
+// leakages Lls = Llr = L_l, L_sgm = L_l + Lm L_l / (Lm + L_l) gives L_l, and Rr = R_R (Lr / Lm)^2.
+struct TCircuit { double ls, lr, rr; };
+TCircuit t_circuit(const id::IdentifyResult& r, double lm) {
+  const double ls_sgm = r.l_sigma, b = 2.0 * lm - ls_sgm;
+  const double l_l = 0.5 * (-b + std::sqrt(b * b + 4.0 * ls_sgm * lm));
+  const double lr = lm + l_l;
+  return {lr, lr, r.r_referred * (lr / lm) * (lr / lm)};
+}
+
+void write_identified_file(const std::string& in_path, const std::string& out_path, const id::IdentifyResult& r,
+                           const std::vector<std::string>& not_identified, double lm) {
   std::ifstream in(in_path);
   std::ostringstream out;
   out << "# Identified by afodrive-commission from the nameplate of " << fs::path(in_path).filename().string()
       << " (docs/commissioning.md).\n"
-      << "# Identified: equivalent_circuit.rs, [inverter_error]. Not identified (kept from the input file):";
+      << "# Identified: equivalent_circuit.rs, ls, lr, rr (the standstill test's transient inductance and\n"
+      << "# referred rotor resistance, as a T circuit with equal leakages on the input file's lm), [inverter_error].\n"
+      << "# Not identified (kept from the input file):";
   for (const auto& n : not_identified) out << " " << n;
   out << ".\n";
   std::string line, table;
-  // The file's own unit for rs: "pu" files state base_impedance.
-  double rs_scale = 1.0;
+  // The file's own units: "pu" files state base_impedance and base_frequency.
+  double rs_scale = 1.0, l_scale = 1.0, base_z = 0.0, base_f = 0.0;
   {
     std::ifstream scan(in_path);
     std::string l, t;
@@ -89,10 +106,14 @@ void write_identified_file(const std::string& in_path, const std::string& out_pa
       if (!l.empty() && l[0] == '[') t = l;
       if (t == "[equivalent_circuit]" && l.rfind("base_impedance", 0) == 0) {
         const size_t eq = l.find('=');
-        rs_scale = 1.0 / std::stod(l.substr(eq + 1));
+        base_z = std::stod(l.substr(eq + 1));
       }
+      if (t == "[equivalent_circuit]" && l.rfind("base_frequency", 0) == 0) base_f = std::stod(l.substr(l.find('=') + 1));
     }
+    if (base_z > 0.0) rs_scale = 1.0 / base_z;
+    if (base_z > 0.0 && base_f > 0.0) l_scale = 2.0 * M_PI * base_f / base_z;
   }
+  const TCircuit tc = t_circuit(r, lm);
   while (std::getline(in, line)) {
     if (!line.empty() && line[0] == '[') table = line.substr(0, line.find(']') + 1);
     const size_t eq = line.find('=');
@@ -100,6 +121,11 @@ void write_identified_file(const std::string& in_path, const std::string& out_pa
     if (table == "[equivalent_circuit]" && key == "rs") {
       out << "rs = " << fmt(static_cast<double>(r.rs) * rs_scale) << "   # identified (input file: "
           << line.substr(line.find('=') + 1) << ")\n";
+      continue;
+    }
+    if (table == "[equivalent_circuit]" && (key == "ls" || key == "lr" || key == "rr")) {
+      const double value = key == "rr" ? tc.rr * rs_scale : (key == "ls" ? tc.ls : tc.lr) * l_scale;
+      out << key << " = " << fmt(value) << "   # identified (input file: " << line.substr(line.find('=') + 1) << ")\n";
       continue;
     }
     out << line << "\n";
@@ -125,6 +151,9 @@ Result run(const Options& o) {
   afo::host::Scenario sc = afo::host::load_scenario(scenario_path);
   sc.plant.motor.rs *= o.plant.rs_factor;
   sc.plant.inverter.dead_time *= o.plant.dead_time_factor;
+  sc.plant.motor.ls = sc.plant.motor.lm + o.plant.leakage_factor * (sc.plant.motor.ls - sc.plant.motor.lm);
+  sc.plant.motor.lr = sc.plant.motor.lm + o.plant.leakage_factor * (sc.plant.motor.lr - sc.plant.motor.lm);
+  sc.plant.motor.rr *= o.plant.rr_factor;
   // The firmware knows the nameplate and the board (with its dead time), nothing else.
   id::Nameplate nameplate = nameplate_of(m.motor);
   nameplate.current_rms *= static_cast<float>(o.plant.nameplate_current_factor);
@@ -138,7 +167,7 @@ Result run(const Options& o) {
   cmd.identify = true;
   const double period = sim.plant().period();
   const uint64_t n_max = static_cast<uint64_t>(std::llround(o.max_time / period));
-  double rs_true_sum = 0.0, vdc_true_sum = 0.0;
+  double rs_true_sum = 0.0, vdc_true_sum = 0.0, rr_true_sum = 0.0;
   uint64_t n_gated = 0;
   bool started = false;
   bool opened = false;
@@ -153,6 +182,7 @@ Result run(const Options& o) {
     if (st.id == afo::fw::kStateIdentifying) {
       started = true;
       rs_true_sum += x.rs;
+      rr_true_sum += x.rr;
       vdc_true_sum += x.vdc;
       ++n_gated;
     }
@@ -178,8 +208,8 @@ Result run(const Options& o) {
     res.levels.push_back({id::dc_point_axis(j), r.point_current[j], r.point_voltage[j]});
   res.duration = r.duration;
   res.standstill_duration = r.duration;
-  res.not_identified = {"equivalent_circuit.rr", "equivalent_circuit.ls", "equivalent_circuit.lr",
-                        "equivalent_circuit.lm", "[saturation]", "mechanics.inertia", "friction"};
+  for (int k = 0; k < id::kAcFrequencies; ++k) res.impedances.push_back({r.ac_omega[k], r.z_re[k], r.z_im[k]});
+  res.not_identified = {"equivalent_circuit.lm", "[saturation]", "mechanics.inertia", "friction"};
 
   const Accuracy acc = accuracy_for(o.variant);
   const double rs_true = n_gated ? rs_true_sum / static_cast<double>(n_gated) : sc.plant.motor.rs;
@@ -203,6 +233,14 @@ Result run(const Options& o) {
   };
   res.rows.push_back(rel("Rs", "ohm", r.rs, rs_truth, acc.rs_rel));
   res.rows.push_back(volt("inverter error A", r.inverter_amplitude, a_true));
+  // The transient inductance and the rotor resistance (docs/equations.md 13.2). The referred
+  // R_R = Rr (Lm/Lr)^2 is what the terminals determine; the T circuit's Rr needs the leakage
+  // split, taken equal (Lls = Llr), and Lm, taken from the input file (not identified at standstill).
+  const auto& pm = sc.plant.motor;
+  const double rr_true = n_gated ? rr_true_sum / static_cast<double>(n_gated) : pm.rr;
+  res.rows.push_back(rel("L_sigma", "H", r.l_sigma, pm.ls - pm.lm * pm.lm / pm.lr, acc.l_sigma_rel));
+  res.rows.push_back(rel("R_R (referred)", "ohm", r.r_referred, rr_true * (pm.lm / pm.lr) * (pm.lm / pm.lr), acc.rr_rel));
+  res.rows.push_back(rel("Rr", "ohm", t_circuit(r, m.motor.lm).rr, rr_true, acc.rr_rel));
   for (int k = 0; k < id::kDcLevels; ++k) {
     char name[64];
     std::snprintf(name, sizeof name, "u(%.4g A)", static_cast<double>(r.char_current[k]));
@@ -212,7 +250,7 @@ Result run(const Options& o) {
   for (const auto& c : res.rows) res.pass = res.pass && c.pass;
   if (r.status == id::kStatusValid || r.status == id::kStatusNotSettled) {
     res.identified_file = (fs::path(o.out_dir) / (m.name + "_identified.toml")).string();
-    write_identified_file(m.path, res.identified_file, r, res.not_identified);
+    write_identified_file(m.path, res.identified_file, r, res.not_identified, m.motor.lm);
   }
   return res;
 }

@@ -18,6 +18,8 @@ struct PlantChange {
   double open_phase_time = -1.0;  // [s] phase open_phase_channel opens at this time, < 0 = never
   int open_phase_channel = 0;
   double nameplate_current_factor = 1.0;  // the nameplate current the firmware is given, x this
+  double leakage_factor = 1.0;    // both leakage inductances Lls, Llr x this (Lm kept)
+  double rr_factor = 1.0;         // rotor resistance x this
 };
 
 struct Options {
@@ -51,6 +53,9 @@ struct Result {
   // The DC test's level means: axis (0 phase a, 1 beta), current [A], commanded voltage [V].
   struct Level { int axis; double current, voltage; };
   std::vector<Level> levels;
+  // The AC test's impedances: angular frequency [rad/s electrical], Z [ohm].
+  struct Impedance { double omega, re, im; };
+  std::vector<Impedance> impedances;
   std::vector<std::string> not_identified;  // parameters the run does not identify yet
   std::string identified_file, trace_file, plot_file;
   bool pass = false;          // every compared value within its limit, status valid, no fault
@@ -64,6 +69,8 @@ struct Accuracy {
   double rs_rel = 0.02;
   double inverter_rel = 0.10;
   double inverter_abs = 0.2;  // [V] the larger of the two counts
+  double l_sigma_rel = 0.05;  // transient inductance
+  double rr_rel = 0.05;       // rotor resistance (referred R_R, and the T circuit's Rr)
 };
 Accuracy accuracy_for(afo::zoo::Variant v);
 

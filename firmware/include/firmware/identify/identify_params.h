@@ -46,12 +46,32 @@ const float kDcWindowTime = 0.05f;      // [s]
 const float kSettleTolerance = 1e-3f;
 enum { kDcMinWindows = 6, kDcMaxWindows = 36 };
 
+// AC test (docs/equations.md 13.2): a sinusoidal current of kAcAmplitudeOfBias times a DC bias
+// along the beta axis, at the bias of the DC test's top beta level (which has settled there, so
+// the rotor flux carries no transient of its own). The bias keeps every phase current's sign
+// fixed (phase a carries none on the beta axis), so that the inverter's voltage error is a
+// constant and stays out of the measured impedance. Two frequencies: a high one, 4 x the rated
+// frequency, whose reactance is the transient inductance's; a low one near 4 / T_r, whose
+// impedance gives the rotor resistance and the standstill magnetising inductance.
+const float kAcAmplitudeOfBias = 0.4f;
+const float kAcHighOfRatedFrequency = 4.0f;
+const float kAcLowOmegaTr = 4.0f;        // the low frequency's omega T_r, T_r estimated (13.2)
+const float kAcLowMinFrequency = 1.0f;   // [Hz]
+enum {
+  kAcAfterPoint = 4,   // the AC test runs when the DC test has finished this many points
+  kAcAxis = 1,         // beta
+  kAcHighSettlePeriods = 5, kAcHighMeasurePeriods = 10,
+  kAcLowSettlePeriods = 2, kAcLowMeasurePeriods = 2
+};
+
 struct IdentifyParams {
   float rated_current;        // [pu] peak
   int32_t window_steps;       // ISR periods per window
   float step_time;            // [s] one ISR period
   float vdc_nominal;          // [V]
   float board_dead_time;      // [s] the board's dead time if known (0 = unknown)
+  float ac_high_omega;        // [rad/s electrical] the AC test's high frequency
+  float lm_guess;             // [H] the configuration's magnetising inductance (the low frequency's choice)
 };
 
 inline IdentifyParams make_identify_params(const DriveConfig& c, const PerUnitBase& b) {
@@ -62,6 +82,8 @@ inline IdentifyParams make_identify_params(const DriveConfig& c, const PerUnitBa
   if (p.window_steps < 1) p.window_steps = 1;
   p.vdc_nominal = c.board.vdc_nominal;
   p.board_dead_time = c.board.dead_time;
+  p.ac_high_omega = 6.28318531f * kAcHighOfRatedFrequency * c.motor.rated_frequency;
+  p.lm_guess = c.motor.lm;
   return p;
 }
 

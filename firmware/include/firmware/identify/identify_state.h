@@ -13,15 +13,18 @@ namespace identify {
 enum IdentifyStep {
   kStepNone = 0,
   kStepDcTest = 1,   // stator resistance and inverter voltage error (docs/equations.md 13.1)
-  kStepDone = 2
+  kStepDone = 2,
+  kStepAcTest = 3    // transient inductance and rotor resistance (docs/equations.md 13.2)
 };
+enum AcFrequency { kAcHigh = 0, kAcLow = 1, kAcFrequencies = 2 };
 
 enum IdentifyStatus {
   kStatusNone = 0,       // never run, or running
   kStatusValid = 1,      // the record holds a result
   kStatusAborted = 2,    // the identify command was dropped before the end
   kStatusNotSettled = 3, // a level did not settle within kDcMaxWindows (result still written)
-  kStatusBadFit = 4      // the fit gave a non-positive or non-finite Rs
+  kStatusBadFit = 4,     // the fit gave a non-positive or non-finite Rs
+  kStatusBadAcFit = 5    // the AC test's impedances gave a non-positive or non-finite value
 };
 
 struct IdentifyResult {
@@ -38,6 +41,15 @@ struct IdentifyResult {
   // commanded voltage [V] along the test axis.
   float point_current[kDcPoints];
   float point_voltage[kDcPoints];
+  // The AC test (docs/equations.md 13.2): per frequency (AcFrequency) the angular frequency
+  // [rad/s electrical] and the impedance along the beta axis [ohm]; then the inverse-Gamma
+  // circuit (the terminal-identifiable one) and a T circuit with equal leakages.
+  float ac_omega[kAcFrequencies];
+  float z_re[kAcFrequencies], z_im[kAcFrequencies];
+  float l_sigma;       // [H] transient inductance sigma Ls = Ls - Lm^2 / Lr
+  float r_referred;    // [ohm] R_R = Rr (Lm / Lr)^2
+  float l_referred;    // [H] L_M = Lm^2 / Lr, at standstill, incremental at the bias
+  float rr;            // [ohm] T circuit with Lls = Llr: Rr = R_R Ls / L_M, Ls = L_M + sigma Ls
   float duration;                     // [s] of the whole run
 };
 
@@ -54,10 +66,41 @@ struct IdentifyState {
   int32_t vdc_count;
   float percent;         // progress of the run [%]
   bool not_settled;
+  // The AC test (ac_test.h).
+  bool ac_done;
+  int16_t ac_frequency;  // AcFrequency being measured
+  int32_t ac_counter;    // ISR periods since this frequency began
+  int32_t ac_settle;     // ISR periods before the measurement (whole periods of the sine)
+  int32_t ac_total;      // settle + measurement
+  float ac_dtheta;       // [rad] of the sine per ISR period
+  float ac_i0;           // [pu] the bias
+  float ac_v0;           // [pu] the commanded voltage at the measurement's start
+  float ac_sum[4];       // sums of di cos, di sin, dv cos, dv sin [pu]
   IdentifyResult result;
-  IdentifyState()
-      : step(kStepNone), point(0), windows(0), counter(0), steps(0), sum_v(0.0f), sum_i(0.0f), window_i(0.0f),
-        vdc_sum(0.0f), vdc_count(0), percent(0.0f), not_settled(false) {
+  IdentifyState() { reset(); }
+  // In place (no temporary: identify_start runs in the ISR).
+  void reset() {
+    step = kStepNone;
+    point = 0;
+    windows = 0;
+    counter = 0;
+    steps = 0;
+    sum_v = 0.0f;
+    sum_i = 0.0f;
+    window_i = 0.0f;
+    vdc_sum = 0.0f;
+    vdc_count = 0;
+    percent = 0.0f;
+    not_settled = false;
+    ac_done = false;
+    ac_frequency = kAcHigh;
+    ac_counter = 0;
+    ac_settle = 0;
+    ac_total = 0;
+    ac_dtheta = 0.0f;
+    ac_i0 = 0.0f;
+    ac_v0 = 0.0f;
+    for (int k = 0; k < 4; ++k) ac_sum[k] = 0.0f;
     for (int k = 0; k < kDcMaxWindows; ++k) window_v[k] = 0.0f;
     result.status = kStatusNone;
     result.rs = 0.0f;
@@ -72,6 +115,15 @@ struct IdentifyState {
       result.point_current[k] = 0.0f;
       result.point_voltage[k] = 0.0f;
     }
+    for (int k = 0; k < kAcFrequencies; ++k) {
+      result.ac_omega[k] = 0.0f;
+      result.z_re[k] = 0.0f;
+      result.z_im[k] = 0.0f;
+    }
+    result.l_sigma = 0.0f;
+    result.r_referred = 0.0f;
+    result.l_referred = 0.0f;
+    result.rr = 0.0f;
   }
 };
 

@@ -2,17 +2,21 @@
 #define AFODRIVE_FIRMWARE_IDENTIFY_IDENTIFY_STEP_H
 // The identification run's sequencer: one ISR period of the drive's kStateIdentifying
 // (firmware/drive.h). Steps in order (docs/commissioning.md): the DC test (Rs and the inverter's
-// voltage error, docs/equations.md 13.1). The result record is written when the last step ends;
-// the drive then returns to idle. Protection runs as in the other gated states.
+// voltage error, docs/equations.md 13.1), interrupted once its top beta-axis level has settled by
+// the AC test at that bias (transient inductance and rotor resistance, 13.2), then the DC test's
+// remaining levels. The result record is written when the last step ends; the drive then
+// returns to idle. Protection runs as in the other gated states.
+#include "firmware/identify/ac_test.h"
 #include "firmware/identify/dc_test.h"
 #include "firmware/identify/identify_state.h"
+#include "firmware/identify/impedance_fit.h"
 
 namespace afo {
 namespace fw {
 namespace identify {
 
 inline void identify_start(IdentifyState& id) {
-  id = IdentifyState();
+  id.reset();
   id.step = kStepDcTest;
 }
 
@@ -23,7 +27,9 @@ inline void identify_finish(const DriveParams<T>& p, IdentifyState& id) {
   r.vdc = id.vdc_count > 0 ? id.vdc_sum / static_cast<float>(id.vdc_count) * p.base.voltage : 0.0f;
   r.duration = static_cast<float>(id.steps) * p.identify.step_time;
   const bool fitted = fit_resistance_and_inverter(r);
-  r.status = !fitted ? static_cast<int16_t>(kStatusBadFit)
+  const bool ac_fitted = fitted && fit_transient_and_rotor(r);
+  r.status = !fitted      ? static_cast<int16_t>(kStatusBadFit)
+             : !ac_fitted ? static_cast<int16_t>(kStatusBadAcFit)
              : id.not_settled ? static_cast<int16_t>(kStatusNotSettled)
                               : static_cast<int16_t>(kStatusValid);
   id.step = kStepDone;
@@ -37,8 +43,19 @@ inline bool identify_step(const DriveParams<T>& p, DriveState<T>& s) {
   IdentifyState& id = s.identify;
   ++id.steps;
   bool finished = false;
-  if (!dc_test_step(p, s, finished)) return false;
-  id.percent = 100.0f * static_cast<float>(id.point) / static_cast<float>(kDcPoints);
+  if (id.step == kStepAcTest) {
+    bool ac_finished = false;
+    if (!ac_test_step(p, s, ac_finished)) return false;
+    if (ac_finished) id.step = kStepDcTest;
+  } else {
+    if (!dc_test_step(p, s, finished)) return false;
+    if (!finished && !id.ac_done && id.point == kAcAfterPoint) {
+      ac_start(id, p.identify);
+      id.step = kStepAcTest;
+    }
+  }
+  // Progress: the DC test's points and the AC test counted as one more.
+  id.percent = 100.0f * static_cast<float>(id.point + (id.ac_done ? 1 : 0)) / static_cast<float>(kDcPoints + 1);
   if (finished) identify_finish(p, id);
   return true;
 }

@@ -1,0 +1,53 @@
+#ifndef AFODRIVE_FIRMWARE_IDENTIFY_CURRENT_HOLD_H
+#define AFODRIVE_FIRMWARE_IDENTIFY_CURRENT_HOLD_H
+// One ISR period of a standstill test: a current reference along a fixed axis, held by the
+// current loop in a frame frozen on that axis, with the dead-time compensation off (the loop's
+// commanded voltage then carries the whole inverter error, which the DC test measures and the
+// AC test's bias keeps constant). A current vector on a fixed axis makes no torque. Shared by
+// the DC test (docs/equations.md 13.1) and the AC test (13.2).
+#include "control/current_controller.h"
+#include "control/modulator.h"
+#include "control/transforms.h"
+#include "firmware/protection/open_phase.h"
+#include "numeric/complex.h"
+
+namespace afo {
+namespace fw {
+
+template <typename T>
+struct DriveState;
+template <typename T>
+struct DriveParams;
+
+namespace identify {
+
+// The test axes: phase a (0 rad) and beta (pi/2 rad).
+inline float dc_axis_angle(int16_t axis) { return axis == 0 ? 0.0f : 1.57079633f; }
+
+// Holds i_ref = i_axis (pu, along `axis`) for one period; s.i_dq and s.v_dq are the measured
+// current and the commanded voltage along (re) and across (im) the axis. Returns false if the
+// protection tripped (a phase carrying test current but reading none: kFaultOpenPhase).
+template <typename T>
+inline bool hold_current(const DriveParams<T>& p, DriveState<T>& s, int16_t axis, T i_axis) {
+  const num::Complex<T> unit = num::unit_vector(T(dc_axis_angle(axis)));
+  s.i_dq = ctl::park(s.i_ab, unit);
+  s.i_ref = num::Complex<T>(i_axis, T(0.0f));
+  if (protection::open_phase_check(p, s, unit, false)) return false;
+  const T v_max = ctl::voltage_limit(p.modulator, s.vdc);
+  bool saturated = false;
+  s.v_dq = ctl::current_control(p.current, s.current, s.i_ref, s.i_dq, T(0.0f), T(0.0f), v_max, saturated);
+  ctl::ModulatorParams<T> mp = p.modulator;
+  mp.compensate = false;
+  const ctl::ModulatorOutput<T> mod = ctl::modulate(mp, ctl::inverse_park(s.v_dq, unit), ctl::inverse_park(s.i_ref, unit), s.vdc);
+  for (int k = 0; k < 3; ++k) s.duty[k] = mod.duty[k];
+  s.clipped = mod.clipped;
+  s.v_pending = mod.v_applied;
+  s.loss_pending = mod.loss;
+  return true;
+}
+
+}  // namespace identify
+}  // namespace fw
+}  // namespace afo
+
+#endif
