@@ -74,15 +74,16 @@ id::Nameplate nameplate_of(const afo::cfg::MotorParams& m) {
 // the inverter characteristic in its own table. Values the run does not identify stay as the
 // input file has them, marked so.
 // The T circuit written for the identified terminal values (docs/equations.md 13.2): the
-// transient inductance L_sgm and the referred rotor resistance R_R are what the standstill test
-// determines; with the believed Lm (the input file's: not identified at standstill) and equal
-// leakages Lls = Llr = L_l, L_sgm = L_l + Lm L_l / (Lm + L_l) gives L_l, and Rr = R_R (Lr / Lm)^2.
+// standstill test determines the transient inductance L_sgm, the referred rotor resistance R_R
+// and the magnetising inductance L_M at its bias; with equal leakages Lls = Llr = L_l that is
+// Ls = L_M + L_sgm, Lm = sqrt(L_M Ls), L_l = Ls - Lm and Rr = R_R Ls / L_M (the firmware's
+// IdentifyResult::rr). The file keeps its own Lm (not identified at standstill: the test's L_M
+// is the incremental value at the bias) and takes the leakage and Rr.
 struct TCircuit { double ls, lr, rr; };
 TCircuit t_circuit(const id::IdentifyResult& r, double lm) {
-  const double ls_sgm = r.l_sigma, b = 2.0 * lm - ls_sgm;
-  const double l_l = 0.5 * (-b + std::sqrt(b * b + 4.0 * ls_sgm * lm));
-  const double lr = lm + l_l;
-  return {lr, lr, r.r_referred * (lr / lm) * (lr / lm)};
+  const double ls_inc = static_cast<double>(r.l_referred) + r.l_sigma;
+  const double l_l = ls_inc - std::sqrt(static_cast<double>(r.l_referred) * ls_inc);
+  return {lm + l_l, lm + l_l, r.rr};
 }
 
 void write_identified_file(const std::string& in_path, const std::string& out_path, const id::IdentifyResult& r,
@@ -235,12 +236,12 @@ Result run(const Options& o) {
   res.rows.push_back(volt("inverter error A", r.inverter_amplitude, a_true));
   // The transient inductance and the rotor resistance (docs/equations.md 13.2). The referred
   // R_R = Rr (Lm/Lr)^2 is what the terminals determine; the T circuit's Rr needs the leakage
-  // split, taken equal (Lls = Llr), and Lm, taken from the input file (not identified at standstill).
+  // split, taken equal (Lls = Llr), and the test's own L_M.
   const auto& pm = sc.plant.motor;
   const double rr_true = n_gated ? rr_true_sum / static_cast<double>(n_gated) : pm.rr;
   res.rows.push_back(rel("L_sigma", "H", r.l_sigma, pm.ls - pm.lm * pm.lm / pm.lr, acc.l_sigma_rel));
   res.rows.push_back(rel("R_R (referred)", "ohm", r.r_referred, rr_true * (pm.lm / pm.lr) * (pm.lm / pm.lr), acc.rr_rel));
-  res.rows.push_back(rel("Rr", "ohm", t_circuit(r, m.motor.lm).rr, rr_true, acc.rr_rel));
+  res.rows.push_back(rel("Rr", "ohm", r.rr, rr_true, acc.rr_rel));
   for (int k = 0; k < id::kDcLevels; ++k) {
     char name[64];
     std::snprintf(name, sizeof name, "u(%.4g A)", static_cast<double>(r.char_current[k]));

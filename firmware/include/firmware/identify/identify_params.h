@@ -58,7 +58,7 @@ const float kAcHighOfRatedFrequency = 4.0f;
 const float kAcLowOmegaTr = 4.0f;        // the low frequency's omega T_r, T_r estimated (13.2)
 const float kAcLowMinFrequency = 1.0f;   // [Hz]
 enum {
-  kAcAfterPoint = 4,   // the AC test runs when the DC test has finished this many points
+  kAcAfterPoint = 6,   // the AC test runs when the DC test has finished this many points
   kAcAxis = 1,         // beta
   kAcHighSettlePeriods = 5, kAcHighMeasurePeriods = 10,
   kAcLowSettlePeriods = 2, kAcLowMeasurePeriods = 2
