@@ -77,6 +77,45 @@ TEST_P(CommissionMotor, RealisticWithinAccuracyAndFollowsThePlant) {
 
 INSTANTIATE_TEST_SUITE_P(Zoo, CommissionMotor, ::testing::ValuesIn(kMotors));
 
+// The AC test (docs/equations.md 13.2) on the zoo motors where it meets the limits with teeth.
+const char* const kAcMotors[] = {"paper_250w", "krause_2p2kw", "generic_2p2kw"};
+
+class CommissionAc : public ::testing::TestWithParam<const char*> {};
+
+double ratio(const cm::Result& a, const cm::Result& b, const std::string& name, bool truth = false) {
+  return truth ? row(a, name).truth / row(b, name).truth : row(a, name).identified / row(b, name).identified;
+}
+
+// Realistic variant: L_sigma, the referred R_R and the T circuit's Rr within 5 %; with teeth:
+// both plant leakages x 1.1 move the identified L_sigma as they move the true one (+-1.5
+// points), Rr x 1.1 moves the identified R_R and Rr by 10 % (+-1.5 points) and L_sigma by less
+// than 1 %.
+TEST_P(CommissionAc, TransientInductanceAndRotorResistanceFollowThePlant) {
+  const cm::Result base = run(GetParam(), Variant::realistic, cm::PlantChange(), "_ac");
+  ASSERT_EQ(base.fault, 0);
+  ASSERT_EQ(base.status, id::kStatusValid);
+  for (const char* name : {"L_sigma", "R_R (referred)", "Rr"})
+    EXPECT_TRUE(row(base, name).pass) << GetParam() << " " << name << " error " << row(base, name).error;
+  EXPECT_LT(base.standstill_duration, 15.0);
+
+  cm::PlantChange leak_up;
+  leak_up.leakage_factor = 1.1;
+  const cm::Result r1 = run(GetParam(), Variant::realistic, leak_up, "_leak");
+  EXPECT_NEAR(ratio(r1, base, "L_sigma", true), 1.1, 0.01) << GetParam();  // the truth moves ~ by 10 %
+  EXPECT_NEAR(ratio(r1, base, "L_sigma"), ratio(r1, base, "L_sigma", true), 0.015) << GetParam();
+  EXPECT_TRUE(row(r1, "L_sigma").pass) << GetParam();
+
+  cm::PlantChange rr_up;
+  rr_up.rr_factor = 1.1;
+  const cm::Result r2 = run(GetParam(), Variant::realistic, rr_up, "_rr");
+  EXPECT_NEAR(ratio(r2, base, "R_R (referred)"), 1.1, 0.015) << GetParam() << ": Rs moved x " << ratio(r2, base, "Rs");
+  EXPECT_NEAR(ratio(r2, base, "Rr"), 1.1, 0.015) << GetParam();
+  EXPECT_NEAR(ratio(r2, base, "L_sigma"), 1.0, 0.01) << GetParam();
+  EXPECT_TRUE(row(r2, "Rr").pass) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Zoo, CommissionAc, ::testing::ValuesIn(kAcMotors));
+
 // An open phase during the DC test trips with its code, PWM off, no result.
 TEST(Commission, OpenPhaseDuringIdentificationTrips) {
   cm::PlantChange open;
@@ -109,6 +148,10 @@ TEST(Commission, IdentifiedFileIsTheFirmwaresBelief) {
   const afo::host::Scenario sc = afo::host::load_scenario(sc_path);
   EXPECT_NEAR(sc.plant.motor.rs, 2.9, 1e-9);  // the plant keeps the truth
   EXPECT_NEAR(sc.drive.motor.rs, ident.rs, 1e-6 * ident.rs);
+  // The identified rotor resistance and the leakage of the T circuit with the file's Lm.
+  EXPECT_NEAR(ident.rr, row(r, "Rr").identified, 1e-6 * ident.rr);
+  EXPECT_NEAR(ident.ls - ident.lm * ident.lm / ident.lr, row(r, "L_sigma").identified, 0.005 * row(r, "L_sigma").identified);
+  EXPECT_NEAR(sc.drive.motor.rr, ident.rr, 1e-6 * ident.rr);
   // The identified amplitude A = V_dc t_d / T + v_0 with the board's known 1 us: the rest is the drop.
   EXPECT_NEAR(sc.drive.board.device_drop, std::max(0.0, ident.inverter_error->amplitude - ident.inverter_error->vdc * 1e-6 * 10e3), 1e-4);
   EXPECT_TRUE(sc.drive.control.deadtime_compensation);
