@@ -57,7 +57,7 @@ TEST_P(CommissionMotor, RealisticWithinAccuracyAndFollowsThePlant) {
   const cm::Result base = run(GetParam(), Variant::realistic);
   ASSERT_EQ(base.fault, 0);
   ASSERT_EQ(base.status, id::kStatusValid);
-  for (const auto& c : base.rows) EXPECT_TRUE(c.pass) << GetParam() << " " << c.name << " error " << c.error;
+  for (const auto& c : base.rows) EXPECT_TRUE(c.pass || c.informative) << GetParam() << " " << c.name << " error " << c.error;
   EXPECT_TRUE(base.pass);
   EXPECT_LT(base.standstill_duration, 15.0);
   EXPECT_GT(base.duration, 0.5);
@@ -127,6 +127,21 @@ TEST(Commission, OpenPhaseDuringIdentificationTrips) {
   EXPECT_LT(r.fault_time, 1.05);
   EXPECT_NE(r.status, id::kStatusValid);
   EXPECT_FALSE(r.pass);
+}
+
+// A rotor driven by the load (2 % of the rated speed from 1 s) during the DC test is detected
+// within a few windows: the run stops in idle with kStatusRotorTurning, no result, no fault.
+TEST(Commission, RotorTurningDuringStandstillIsDetected) {
+  cm::PlantChange turn;
+  turn.turning_time = 1.0;
+  turn.turning_speed = 0.02 * 1440.0 * M_PI / 30.0;  // [rad/s mech], generic_2p2kw's rated 1440 rpm
+  const cm::Result r = run("generic_2p2kw", Variant::realistic, turn, "_turn");
+  EXPECT_EQ(r.fault, 0);
+  EXPECT_EQ(r.status, id::kStatusRotorTurning);
+  EXPECT_GT(r.end_time, 1.0);
+  EXPECT_LT(r.end_time, 1.2);
+  EXPECT_FALSE(r.pass);
+  EXPECT_TRUE(r.identified_file.empty());
 }
 
 // The identified file is a motor file the other tools read, and a scenario's firmware_motor makes

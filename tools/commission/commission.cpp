@@ -73,17 +73,14 @@ id::Nameplate nameplate_of(const afo::cfg::MotorParams& m) {
 // The motor file as identified: the input file's text with the identified values in place and
 // the inverter characteristic in its own table. Values the run does not identify stay as the
 // input file has them, marked so.
-// The T circuit written for the identified terminal values (docs/equations.md 13.2): the
-// standstill test determines the transient inductance L_sgm, the referred rotor resistance R_R
-// and the magnetising inductance L_M at its bias; with equal leakages Lls = Llr = L_l that is
-// Ls = L_M + L_sgm, Lm = sqrt(L_M Ls), L_l = Ls - Lm and Rr = R_R Ls / L_M (the firmware's
-// IdentifyResult::rr). The file keeps its own Lm (not identified at standstill: the test's L_M
-// is the incremental value at the bias) and takes the leakage and Rr.
+// The T circuit written for the identified terminal values: the target's own rule
+// (identify::apply_ac_result, docs/equations.md 13.2) on the input file's Lm.
 struct TCircuit { double ls, lr, rr; };
 TCircuit t_circuit(const id::IdentifyResult& r, double lm) {
-  const double ls_inc = static_cast<double>(r.l_referred) + r.l_sigma;
-  const double l_l = ls_inc - std::sqrt(static_cast<double>(r.l_referred) * ls_inc);
-  return {lm + l_l, lm + l_l, r.rr};
+  afo::fw::MotorConfig mc = afo::fw::MotorConfig();
+  mc.lm = static_cast<float>(lm);
+  id::apply_ac_result(mc, r);
+  return {mc.ls, mc.lr, mc.rr};
 }
 
 void write_identified_file(const std::string& in_path, const std::string& out_path, const id::IdentifyResult& r,
@@ -171,11 +168,15 @@ Result run(const Options& o) {
   double rs_true_sum = 0.0, vdc_true_sum = 0.0, rr_true_sum = 0.0;
   uint64_t n_gated = 0;
   bool started = false;
-  bool opened = false;
+  bool opened = false, turned = false;
   for (uint64_t k = 0; k < n_max; ++k) {
     if (!opened && o.plant.open_phase_time >= 0.0 && sim.plant().time() >= o.plant.open_phase_time - 0.5 * period) {
       sim.plant().set_phase_open(o.plant.open_phase_channel, true);
       opened = true;
+    }
+    if (!turned && o.plant.turning_time >= 0.0 && sim.plant().time() >= o.plant.turning_time - 0.5 * period) {
+      sim.plant().set_imposed_speed(o.plant.turning_speed);  // a load drives the rotor
+      turned = true;
     }
     sim.drive().on_pwm_interrupt(sim.hal(), cmd);
     const auto& st = sim.drive().state();
@@ -208,6 +209,7 @@ Result run(const Options& o) {
   for (int16_t j = 0; j < id::kDcPoints; ++j)
     res.levels.push_back({id::dc_point_axis(j), r.point_current[j], r.point_voltage[j]});
   res.duration = r.duration;
+  res.end_time = sim.plant().time();
   res.standstill_duration = r.duration;
   for (int k = 0; k < id::kAcFrequencies; ++k) res.impedances.push_back({r.ac_omega[k], r.z_re[k], r.z_im[k]});
   res.not_identified = {"equivalent_circuit.lm", "[saturation]", "mechanics.inertia", "friction"};
@@ -242,13 +244,19 @@ Result run(const Options& o) {
   res.rows.push_back(rel("L_sigma", "H", r.l_sigma, pm.ls - pm.lm * pm.lm / pm.lr, acc.l_sigma_rel));
   res.rows.push_back(rel("R_R (referred)", "ohm", r.r_referred, rr_true * (pm.lm / pm.lr) * (pm.lm / pm.lr), acc.rr_rel));
   res.rows.push_back(rel("Rr", "ohm", r.rr, rr_true, acc.rr_rel));
+  // The standstill test's Lm (equal leakages, incremental at the bias): shown, not used (the
+  // identified file keeps the input file's Lm; docs/commissioning.md, --no-rotation).
+  Compared lm_row = rel("Lm at standstill (info)", "H",
+                        std::sqrt(static_cast<double>(r.l_referred) * (static_cast<double>(r.l_referred) + r.l_sigma)), pm.lm, 0.0);
+  lm_row.informative = true;
+  res.rows.push_back(lm_row);
   for (int k = 0; k < id::kDcLevels; ++k) {
     char name[64];
     std::snprintf(name, sizeof name, "u(%.4g A)", static_cast<double>(r.char_current[k]));
     res.rows.push_back(volt(name, r.char_voltage[k], a_true));
   }
   res.pass = res.fault == 0 && r.status == id::kStatusValid;
-  for (const auto& c : res.rows) res.pass = res.pass && c.pass;
+  for (const auto& c : res.rows) res.pass = res.pass && (c.pass || c.informative);
   if (r.status == id::kStatusValid || r.status == id::kStatusNotSettled) {
     res.identified_file = (fs::path(o.out_dir) / (m.name + "_identified.toml")).string();
     write_identified_file(m.path, res.identified_file, r, res.not_identified, m.motor.lm);

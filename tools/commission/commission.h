@@ -20,6 +20,8 @@ struct PlantChange {
   double nameplate_current_factor = 1.0;  // the nameplate current the firmware is given, x this
   double leakage_factor = 1.0;    // both leakage inductances Lls, Llr x this (Lm kept)
   double rr_factor = 1.0;         // rotor resistance x this
+  double turning_time = -1.0;     // [s] from this time the rotor is driven at turning_speed, < 0 = never
+  double turning_speed = 0.0;     // [rad/s mech]
 };
 
 struct Options {
@@ -40,6 +42,7 @@ struct Compared {
   bool absolute = false;
   double limit = 0.0;      // the documented accuracy (docs/commissioning.md)
   bool pass = false;
+  bool informative = false;  // shown, not identified (no limit, not in Result::pass)
 };
 
 struct Result {
@@ -48,6 +51,7 @@ struct Result {
   int fault = 0;              // FaultCode if the run tripped
   double fault_time = -1.0;   // [s]
   double duration = 0.0;      // [s] simulated, the firmware's own count
+  double end_time = 0.0;      // [s] plant time when the run ended (idle or fault)
   double standstill_duration = 0.0;  // [s] of the standstill steps
   std::vector<Compared> rows;
   // The DC test's level means: axis (0 phase a, 1 beta), current [A], commanded voltage [V].

@@ -2,6 +2,8 @@
 #define AFODRIVE_FIRMWARE_IDENTIFY_IDENTIFIED_CONFIG_H
 // On a board there is no host: the identified values become the drive's configuration through
 // the product's design rules (firmware/default_config.h), exactly as the host tools derive theirs.
+#include <math.h>
+
 #include "firmware/default_config.h"
 #include "firmware/identify/identify_state.h"
 
@@ -27,13 +29,27 @@ inline BoardConfig identified_board(const BoardConfig& board, const IdentifyResu
   return b;
 }
 
+// The leakage and rotor resistance of the AC test (docs/equations.md 13.2) put into a T circuit
+// on the believed Lm (not identified at standstill: the test's L_M is incremental at its bias):
+// equal leakages L_l = Ls_inc - sqrt(L_M Ls_inc), Ls_inc = L_M + L_sgm; Rr = R_R Ls_inc / L_M.
+inline void apply_ac_result(MotorConfig& m, const IdentifyResult& r) {
+  const float ls_inc = r.l_referred + r.l_sigma;
+  const float l_l = ls_inc - sqrtf(r.l_referred * ls_inc);
+  if (!(l_l > 0.0f) || !(r.rr > 0.0f)) return;
+  m.ls = m.lm + l_l;
+  m.lr = m.lm + l_l;
+  m.rr = r.rr;
+}
+
 // The configuration the identified motor and inverter give: the motor the drive believed (the
-// nameplate rule, identify/nameplate.h) with the identified values in it, designed by
-// default_drive_config. A record that is not valid changes nothing.
+// nameplate rule, identify/nameplate.h) with the identified values in it (Rs; the leakage and
+// Rr on the believed Lm), designed by default_drive_config. A record that is not valid changes
+// nothing.
 inline DriveConfig identified_drive_config(const DriveConfig& before, const IdentifyResult& r) {
   if (r.status != kStatusValid) return before;
   MotorConfig m = before.motor;
   m.rs = r.rs;
+  apply_ac_result(m, r);
   DriveConfig c = default_drive_config(m, identified_board(before.board, r));
   c.mode = before.mode;
   return c;
