@@ -129,19 +129,18 @@ TEST(Commission, OpenPhaseDuringIdentificationTrips) {
   EXPECT_FALSE(r.pass);
 }
 
-// A rotor driven by the load (2 % of the rated speed from 1 s) during the DC test is detected
-// within a few windows: the run stops in idle with kStatusRotorTurning, no result, no fault.
-TEST(Commission, RotorTurningDuringStandstillIsDetected) {
-  cm::PlantChange turn;
-  turn.turning_time = 1.0;
-  turn.turning_speed = 0.02 * 1440.0 * M_PI / 30.0;  // [rad/s mech], generic_2p2kw's rated 1440 rpm
-  const cm::Result r = run("generic_2p2kw", Variant::realistic, turn, "_turn");
-  EXPECT_EQ(r.fault, 0);
-  EXPECT_EQ(r.status, id::kStatusRotorTurning);
-  EXPECT_GT(r.end_time, 1.0);
-  EXPECT_LT(r.end_time, 1.2);
-  EXPECT_FALSE(r.pass);
-  EXPECT_TRUE(r.identified_file.empty());
+// A nameplate current wrong by a factor of 2 either way (the levels, the AC test's bias and the
+// current loop's design follow it) leaves every identified value within its limit on the paper
+// motor.
+TEST(Commission, NameplateCurrentWrongByTwoStaysWithinAccuracy) {
+  for (const double factor : {2.0, 0.5}) {
+    cm::PlantChange wrong;
+    wrong.nameplate_current_factor = factor;
+    const cm::Result r = run("paper_250w", Variant::realistic, wrong, factor > 1.0 ? "_i2" : "_i05");
+    EXPECT_EQ(r.fault, 0) << factor;
+    EXPECT_EQ(r.status, id::kStatusValid) << factor;
+    for (const auto& c : r.rows) EXPECT_TRUE(c.pass || c.informative) << factor << " " << c.name << " error " << c.error;
+  }
 }
 
 // The identified file is a motor file the other tools read, and a scenario's firmware_motor makes

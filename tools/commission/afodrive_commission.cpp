@@ -39,9 +39,7 @@ int main(int argc, char** argv) {
   std::printf("motor         %s (%s variant%s)\n", r.motor.c_str(), variant.c_str(), o.no_rotation ? ", no rotation" : "");
   std::printf("run           %.3f s simulated (standstill steps %.3f s), status %d%s\n", r.duration,
               r.standstill_duration, r.status,
-              r.status == 1 ? " (valid)" : r.status == 3 ? " (a level did not settle)" : r.status == 5 ? " (AC fit failed)"
-              : r.status == 6 ? " (STOPPED: the rotor turned during a standstill step; is the shaft free of a driving load?)"
-                              : "");
+              r.status == 1 ? " (valid)" : r.status == 3 ? " (a level did not settle)" : r.status == 5 ? " (AC fit failed)" : "");
   if (r.fault) std::printf("fault         code %d: the run tripped\n", r.fault);
   std::printf("\n| parameter | identified | true | error | limit | |\n|---|---|---|---|---|---|\n");
   for (const auto& c : r.rows) {

@@ -168,15 +168,11 @@ Result run(const Options& o) {
   double rs_true_sum = 0.0, vdc_true_sum = 0.0, rr_true_sum = 0.0;
   uint64_t n_gated = 0;
   bool started = false;
-  bool opened = false, turned = false;
+  bool opened = false;
   for (uint64_t k = 0; k < n_max; ++k) {
     if (!opened && o.plant.open_phase_time >= 0.0 && sim.plant().time() >= o.plant.open_phase_time - 0.5 * period) {
       sim.plant().set_phase_open(o.plant.open_phase_channel, true);
       opened = true;
-    }
-    if (!turned && o.plant.turning_time >= 0.0 && sim.plant().time() >= o.plant.turning_time - 0.5 * period) {
-      sim.plant().set_imposed_speed(o.plant.turning_speed);  // a load drives the rotor
-      turned = true;
     }
     sim.drive().on_pwm_interrupt(sim.hal(), cmd);
     const auto& st = sim.drive().state();

@@ -20,8 +20,6 @@ struct PlantChange {
   double nameplate_current_factor = 1.0;  // the nameplate current the firmware is given, x this
   double leakage_factor = 1.0;    // both leakage inductances Lls, Llr x this (Lm kept)
   double rr_factor = 1.0;         // rotor resistance x this
-  double turning_time = -1.0;     // [s] from this time the rotor is driven at turning_speed, < 0 = never
-  double turning_speed = 0.0;     // [rad/s mech]
 };
 
 struct Options {

@@ -23,7 +23,7 @@ inline bool dc_next_level(IdentifyState& id, float v_settled, float i_mean, cons
 }
 
 // One period of the DC test. Returns false if the protection tripped (open phase); sets
-// `finished` after the last level, or when the rotor turns (id.rotor_turning).
+// `finished` after the last level.
 template <typename T>
 inline bool dc_test_step(const DriveParams<T>& p, DriveState<T>& s, bool& finished) {
   IdentifyState& id = s.identify;
@@ -34,7 +34,6 @@ inline bool dc_test_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
 
   id.sum_v += num::to_float(s.v_dq.re);
   id.sum_i += num::to_float(s.i_dq.re);
-  id.sum_vq += num::to_float(s.v_dq.im);
   id.vdc_sum += num::to_float(s.vdc);
   ++id.vdc_count;
   if (++id.counter < ip.window_steps) return true;
@@ -42,15 +41,8 @@ inline bool dc_test_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
   const float v_window = id.sum_v / n;
   id.window_v[id.windows] = v_window;
   id.window_i = id.sum_i / n;
-  const float vq_window = id.sum_vq / n;
   id.sum_v = 0.0f;
   id.sum_i = 0.0f;
-  id.sum_vq = 0.0f;
-  if (fabsf(vq_window) > kTurningVoltageRatio * fabsf(v_window)) {
-    id.rotor_turning = true;
-    finished = true;
-    return true;
-  }
   id.counter = 0;
   ++id.windows;
   if (id.windows < kDcMinWindows) return true;

@@ -45,11 +45,6 @@ const float kRatedOfMaxCurrent = 0.5f;
 const float kDcWindowTime = 0.05f;      // [s]
 const float kSettleTolerance = 1e-3f;
 enum { kDcMinWindows = 6, kDcMaxWindows = 36 };
-// A rotor that turns (a load driving it) induces omega_r (Lm / Lr) lam_r across the test axis,
-// where a rotor at standstill induces nothing: a window whose mean voltage across the axis
-// exceeds this fraction of the mean voltage along it stops the run (docs/equations.md 13.1;
-// on the zoo, about 1 % of the rated speed at the DC test's middle levels).
-const float kTurningVoltageRatio = 0.1f;
 
 // AC test (docs/equations.md 13.2): a sinusoidal current of kAcAmplitudeOfBias times a DC bias
 // along the beta axis, at the bias of the DC test's top beta level (which has settled there, so

@@ -24,8 +24,7 @@ enum IdentifyStatus {
   kStatusAborted = 2,    // the identify command was dropped before the end
   kStatusNotSettled = 3, // a level did not settle within kDcMaxWindows (result still written)
   kStatusBadFit = 4,     // the fit gave a non-positive or non-finite Rs
-  kStatusBadAcFit = 5,   // the AC test's impedances gave a non-positive or non-finite value
-  kStatusRotorTurning = 6  // the rotor turned during a standstill step (dc_test.h): run stopped
+  kStatusBadAcFit = 5    // the AC test's impedances gave a non-positive or non-finite value
 };
 
 struct IdentifyResult {
@@ -61,14 +60,12 @@ struct IdentifyState {
   int32_t counter;       // ISR periods in this window
   int32_t steps;         // ISR periods since the start of the run
   float sum_v, sum_i;    // this window's sums [pu]
-  float sum_vq;          // this window's sum of the voltage across the test axis [pu]
   float window_v[kDcMaxWindows];  // this level's window means of the voltage, oldest first [pu]
   float window_i;        // the last window's mean current [pu]
   float vdc_sum;         // [pu] over the whole DC test
   int32_t vdc_count;
   float percent;         // progress of the run [%]
   bool not_settled;
-  bool rotor_turning;    // dc_test.h: the run stops with kStatusRotorTurning
   // The AC test (ac_test.h).
   bool ac_done;
   int16_t ac_frequency;  // AcFrequency being measured
@@ -90,13 +87,11 @@ struct IdentifyState {
     steps = 0;
     sum_v = 0.0f;
     sum_i = 0.0f;
-    sum_vq = 0.0f;
     window_i = 0.0f;
     vdc_sum = 0.0f;
     vdc_count = 0;
     percent = 0.0f;
     not_settled = false;
-    rotor_turning = false;
     ac_done = false;
     ac_frequency = kAcHigh;
     ac_counter = 0;

@@ -28,8 +28,7 @@ inline void identify_finish(const DriveParams<T>& p, IdentifyState& id) {
   r.duration = static_cast<float>(id.steps) * p.identify.step_time;
   const bool fitted = fit_resistance_and_inverter(r);
   const bool ac_fitted = fitted && fit_transient_and_rotor(r);
-  r.status = id.rotor_turning ? static_cast<int16_t>(kStatusRotorTurning)
-             : !fitted      ? static_cast<int16_t>(kStatusBadFit)
+  r.status = !fitted      ? static_cast<int16_t>(kStatusBadFit)
              : !ac_fitted ? static_cast<int16_t>(kStatusBadAcFit)
              : id.not_settled ? static_cast<int16_t>(kStatusNotSettled)
                               : static_cast<int16_t>(kStatusValid);
