@@ -22,18 +22,22 @@ afo::est::research::ObserverGainDesign gain_design_of(const TableView& t, const 
   t.fail(key, "must be one of zero, pole_placement, stabilised, published");
 }
 
-// [mismatch]: the firmware's belief = motor file value x factor.
+// [mismatch]: the firmware's belief = motor file value x factor. `lm` scales the magnetising
+// inductance with the leakages unchanged (Ls and Lr move with it); `stator_leakage` and
+// `rotor_leakage` scale Ls - Lm and Lr - Lm with Lm unchanged.
 void read_mismatch(const TableView& t, afo::fw::MotorConfig& m) {
   auto factor = [&](const char* key) { return t.has(key) ? t.in_range(key, 0.1, 10.0, "x") : 1.0; };
   const double f_rs = factor("rs"), f_rr = factor("rr"), f_lm = factor("lm");
+  const double f_lls = factor("stator_leakage"), f_llr = factor("rotor_leakage");
   m.rs *= static_cast<float>(f_rs);
   m.rr *= static_cast<float>(f_rr);
-  // Lm enters Ls and Lr too (the leakages are unchanged).
-  const float dl = m.lm * static_cast<float>(f_lm - 1.0);
-  m.lm += dl;
-  m.ls += dl;
-  m.lr += dl;
-  if (!(m.lm < m.ls)) t.fail("lm", "makes Lm >= Ls");
+  const float l_ls = (m.ls - m.lm) * static_cast<float>(f_lls);
+  const float l_lr = (m.lr - m.lm) * static_cast<float>(f_llr);
+  m.lm *= static_cast<float>(f_lm);
+  m.ls = m.lm + l_ls;
+  m.lr = m.lm + l_lr;
+  if (!(m.lm < m.ls)) t.fail(t.has("stator_leakage") ? "stator_leakage" : "lm", "makes Lm >= Ls");
+  if (!(m.lm < m.lr)) t.fail(t.has("rotor_leakage") ? "rotor_leakage" : "lm", "makes Lm >= Lr");
 }
 
 // The estimator's research options and the run-time command keys of [estimator].
