@@ -77,8 +77,8 @@ def check(trace_tool, trace, *args):
     return r.returncode, r.stdout + r.stderr
 
 
-def run_case(a, name, label, key, factor, extra):
-    kind, load = SCENARIOS[name]
+def run_case(a, base, name, label, key, factor, extra):
+    kind, load = SCENARIOS[base]
     out = os.path.join(a.out, f"{name}_{label}{factor}")
     os.makedirs(out, exist_ok=True)
     text, motor = scenario_text(os.path.join("scenarios", name + ".toml"), key, factor, extra)
@@ -137,7 +137,7 @@ def main():
                 jobs.append((base, variant, name, label, key, factor))
     results = {}
     with cf.ThreadPoolExecutor(max_workers=a.jobs) as ex:
-        futs = {ex.submit(run_case, a, name, label, key, factor, extra): (base, variant, label, factor)
+        futs = {ex.submit(run_case, a, base, name, label, key, factor, extra): (base, variant, label, factor)
                 for base, variant, name, label, key, factor in jobs}
         for f in cf.as_completed(futs):
             results[futs[f]] = f.result()

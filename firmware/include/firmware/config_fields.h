@@ -96,6 +96,7 @@ inline void visit_config_fields(V& v, DriveConfig& c) {
   v(non_negative("control", "speed_bandwidth_low_speed", "rad/s"), d.speed_bandwidth_low_speed);
   v(non_negative("control", "low_speed_limit", "rad/s mech"), d.low_speed_limit);
   v(positive("control", "low_speed_blend", "rad/s mech"), d.low_speed_blend);
+  v(range("control", "zero_frequency_margin", "", 0.0f, 0.9f), d.zero_frequency_margin);
 
   EstimatorDesign& e = c.estimator;
   v(range("estimator", "pole_factor", "", 1.0f, 3.0f), e.pole_factor);

@@ -92,6 +92,12 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   ctl.speed_bandwidth_low_speed = default_rules::kSpeedAdaptationLoopGain / default_rules::kLowSpeedLoopSeparation;
   ctl.low_speed_limit = 20.0f;
   ctl.low_speed_blend = 20.0f;
+  // Regenerating at the speed where the slip cancels the rotor frequency, the stator frequency
+  // would be zero and the speed unobservable; the flux is lowered to hold it at 0.3 of the slip
+  // (docs/equations.md 8.9). At rated torque on the paper motor: 5.8 rad/s electrical, about
+  // three times the half-width of the band the closed-loop maps lose over 30 s without it
+  // (docs/sweep.md), for a flux dip to 0.88 of rated.
+  ctl.zero_frequency_margin = 0.3f;
 
   // Estimator (docs/equations.md sections 4-7): the stabilised gain (7.3) with the low-speed
   // speed-loop bandwidth above holds Fig. 11's zero-speed equilibrium under a 20 % Rs error.

@@ -79,6 +79,7 @@ struct DriveState {
   ctl::SpeedControllerState<T> speed;
   ctl::RotorFluxModelState<T> flux_model;
   ctl::FluxReferenceState<T> flux_ref_state;
+  ctl::ZeroFrequencyState<T> zero_frequency;
   ctl::VoltageLimitState<T> voltage_limit;
   ctl::EncoderSpeedState<T> encoder;
   ctl::CurrentBalanceState<T> current_balance;  // sensor gain mismatch, kept like the offsets
@@ -140,6 +141,7 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.speed = ctl::SpeedControllerState<T>();
   s.flux_model = ctl::RotorFluxModelState<T>();
   s.flux_ref_state = ctl::FluxReferenceState<T>();
+  s.zero_frequency = ctl::ZeroFrequencyState<T>();
   s.voltage_limit = ctl::VoltageLimitState<T>();
   est::observer_reset(p.observer, s.observer, p.rs_initial);
   s.theta_e = T(0.0f);
@@ -223,6 +225,10 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   const T v_margin = p.flux_ref.voltage_margin * v_max;
   const T v_mag = s.flux_ref_state.trim < zero || !(s.v_mag_sq < v_margin * v_margin) ? num::sqrt(s.v_mag_sq) : zero;
   s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, v_mag, v_max, vl.flux_floor);
+  // Regenerating near zero stator frequency: less flux, more slip (docs/equations.md 8.9).
+  if (p.mode == kModeSensorless && !magnetising)
+    s.flux_ref = num::min_of(s.flux_ref, p.flux_ref.rated_flux * ctl::zero_frequency_flux(p.zero_frequency, s.zero_frequency,
+                                                                                           s.torque_ref, s.omega_r));
   T id_ref = num::div(s.flux_ref, p.flux_model.lm_pu);
   id_ref = num::min_of(id_ref, p.max_current);
   // The torque current the current limit leaves, sqrt(I_max^2 - i_d*^2): i_d* changes only with

@@ -66,6 +66,9 @@ struct ControlDesign {
   float speed_bandwidth_low_speed; // [rad/s]
   float low_speed_limit;     // [rad/s mech]
   float low_speed_blend;     // [rad/s mech], > 0
+  // Sensorless, regenerating: the flux is lowered so that the stator frequency stays this fraction
+  // of the slip away from zero (control/zero_frequency_guard.h, docs/equations.md 8.9); 0 = off.
+  float zero_frequency_margin;
 };
 
 struct EstimatorDesign {

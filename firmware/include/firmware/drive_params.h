@@ -8,6 +8,7 @@
 #include "control/current_controller.h"
 #include "control/encoder_speed.h"
 #include "control/flux_reference.h"
+#include "control/zero_frequency_guard.h"
 #include "control/modulator.h"
 #include "control/rotor_flux_model.h"
 #include "control/speed_controller.h"
@@ -38,6 +39,7 @@ struct DriveParams {
   ctl::SpeedControllerParams<T> speed;
   ctl::RotorFluxModelParams<T> flux_model;
   ctl::FluxReferenceParams<T> flux_ref;
+  ctl::ZeroFrequencyParams<T> zero_frequency;
   ctl::VoltageLimitParams<T> voltage_limit;
   ctl::ModulatorParams<T> modulator;
   ctl::CurrentBalanceParams<T> current_balance;
@@ -74,6 +76,8 @@ struct DriveParams {
 
 // Flux-trim integral gain times the rotor time constant (see make_drive_params).
 const float kFluxTrimGainTr = 2.5f;
+// The zero-frequency guard acts above 10 % of rated torque (the Rs adaptation's torque gate).
+const float kZeroFrequencyMinTorque = 0.1f;
 
 namespace detail {
 // Steady-state stator voltage magnitude in the field frame at rated flux lam, torque te and
@@ -173,6 +177,17 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   // short at 1.5 x rated speed.
   p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h);
   p.flux_ref.omega_fw = T(w_lo / b.speed);
+  // Zero-frequency guard (docs/equations.md 8.9): omega_s0 = (Lm/T_r) i_q / lam_rated with
+  // i_q = T / ((Lm/Lr) lam_rated), per unit.
+  {
+    const float lam_pu = m.rated_flux / b.flux;
+    const float k = c.control.zero_frequency_margin;
+    p.zero_frequency.slip_per_torque = T(m.lm / t_r * b.current / (b.flux * b.speed) / (m.lm / m.lr * lam_pu * lam_pu));
+    p.zero_frequency.margin = T(k);
+    p.zero_frequency.hand_over = T(1.0f + 1.5f * k);
+    p.zero_frequency.release = T(1.0f + k);
+    p.zero_frequency.min_slip = p.zero_frequency.slip_per_torque * T(kZeroFrequencyMinTorque * m.rated_torque / b.torque);
+  }
 
   const float l_to_pu = b.current / b.flux;
   p.voltage_limit.ls = T(m.ls * l_to_pu);
