@@ -2,7 +2,7 @@
 afo_unit_test(test_control afo_control
   test_pi_controller.cpp test_transforms.cpp test_modulator.cpp test_rotor_flux_model.cpp
   test_speed_controller.cpp test_current_controller.cpp test_flux_reference.cpp test_voltage_limit.cpp
-  test_encoder_speed.cpp test_current_balance.cpp)
+  test_encoder_speed.cpp test_current_balance.cpp test_zero_frequency_guard.cpp)
 
 # The speed loop's low-speed schedule, including what make_drive_params derives (needs the
 # firmware and the scenario reader).
