@@ -22,6 +22,7 @@ ZeroFrequencyParams<float> params(float k = kMargin) {
   p.hand_over = 1.0f + 1.5f * k;
   p.release = 1.0f + k;
   p.min_slip = 0.05f * 0.1f;  // 10 % of a 1 pu torque
+  p.filter = 1.0f;            // unfiltered: each call sees its own inputs
   return p;
 }
 
@@ -83,6 +84,34 @@ TEST(ZeroFrequencyGuard, HandsOverToTheRotorSideWithHysteresis) {
       EXPECT_LT(flux, 1.0f) << ratio;
     }
     EXPECT_GE(std::fabs(stator_frequency(torque, -ratio * slip, flux)), kMargin * std::fabs(slip) - 1e-6f) << ratio;
+  }
+}
+
+// Inside the hysteresis (|omega_r| = 1.37 |omega_s0|) with +-20 % noise on the speed: the
+// low-passed inputs keep the slip branch; unfiltered the noise crosses the hand-over and the
+// guard switches to rated flux.
+TEST(ZeroFrequencyGuard, LowPassKeepsTheBranchUnderNoise) {
+  for (float filter : {0.01f, 1.0f}) {
+    ZeroFrequencyParams<float> p = params();
+    p.filter = filter;
+    ZeroFrequencyState<float> s;
+    const float torque = -1.0f, omega = 1.37f * 0.05f;
+    // Approach on the slip branch: a slow ramp up to the point.
+    for (int k = 0; k <= 2000; ++k) zero_frequency_flux(p, s, torque, omega * static_cast<float>(k) / 2000.0f);
+    int flips = 0;
+    float last = 0.0f;
+    for (int k = 0; k < 2000; ++k) {
+      const float flux = zero_frequency_flux(p, s, torque, omega * (k % 2 ? 1.2f : 0.8f));
+      if (k > 0 && (flux == 1.0f) != (last == 1.0f)) ++flips;
+      last = flux;
+    }
+    if (filter < 1.0f) {
+      EXPECT_EQ(flips, 0);
+      EXPECT_FALSE(s.rotor_side);
+      EXPECT_NEAR(last, std::sqrt(1.0f / (1.37f + kMargin)), 0.02f);
+    } else {
+      EXPECT_GT(flips, 0);
+    }
   }
 }
 }  // namespace

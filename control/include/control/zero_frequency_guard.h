@@ -13,7 +13,10 @@
 // slip away on the rotor's side, and the guard hands over to it (rated flux) until |omega_r| falls
 // below (1 + k) |omega_s0| (hysteresis; the lowest flux, at the hand-over, is
 // 1 / sqrt(1 + 5k/2) of rated). A continuous flux rule cannot do this: omega_e would then be
-// continuous in the speed and pass through zero somewhere.
+// continuous in the speed and pass through zero somewhere. The torque and the speed enter through
+// a first-order low-pass with the rotor time constant (the flux cannot follow faster): with the
+// ISR-rate noise of the estimate (realistic: +-0.8 rad/s mech at 0.9 N m) the unfiltered rule
+// switched between its branches inside the hysteresis and its mean flux put omega_e back at zero.
 #include "numeric/scalar.h"
 
 namespace afo {
@@ -27,12 +30,15 @@ struct ZeroFrequencyParams {
   T release;          // 1 + k: back to the slip branch below it
   T min_slip;         // the guard acts only above this |omega_s0| [pu]: at light load the zero point
                       // is near standstill, where the zero-speed hold needs rated flux
+  T filter;           // 1 - exp(-h / T_r): the inputs' low-pass per step
 };
 
 template <typename T>
 struct ZeroFrequencyState {
   bool rotor_side;  // past the hand-over: rated flux, omega_e on the rotor's side
-  ZeroFrequencyState() : rotor_side(false) {}
+  T torque;         // low-passed torque reference [pu]
+  T omega_r;        // low-passed speed estimate, electrical [pu]
+  ZeroFrequencyState() : rotor_side(false), torque(T(0.0f)), omega_r(T(0.0f)) {}
 };
 
 // torque_ref: torque reference [pu]; omega_r: rotor speed estimate, electrical [pu]. Returns the
@@ -41,10 +47,15 @@ template <typename T>
 inline T zero_frequency_flux(const ZeroFrequencyParams<T>& p, ZeroFrequencyState<T>& s, T torque_ref, T omega_r) {
   const T one = T(1.0f);
   if (!(p.margin > T(0.0f))) return one;
-  const T slip = p.slip_per_torque * torque_ref;
+  // A non-finite input is not integrated (it would stay in the filter for ever).
+  if (num::abs(torque_ref) < T(100.0f) && num::abs(omega_r) < T(100.0f)) {
+    s.torque = s.torque + p.filter * (torque_ref - s.torque);
+    s.omega_r = s.omega_r + p.filter * (omega_r - s.omega_r);
+  }
+  const T slip = p.slip_per_torque * s.torque;
   const T a_slip = num::abs(slip);
-  const T a_speed = num::abs(omega_r);
-  const bool regenerating = slip * omega_r < T(0.0f) && a_slip > p.min_slip;
+  const T a_speed = num::abs(s.omega_r);
+  const bool regenerating = slip * s.omega_r < T(0.0f) && a_slip > p.min_slip;
   if (!regenerating || a_speed < p.release * a_slip) s.rotor_side = false;
   else if (a_speed > p.hand_over * a_slip) s.rotor_side = true;
   if (!regenerating || s.rotor_side) return one;
