@@ -53,6 +53,7 @@ struct DriveState {
   T theta_e;                     // field angle at this sample [rad]
   T theta_slip;                  // sensored: slip angle added to the rotor angle [rad]
   T omega_r;                     // speed used by the control [pu electrical]
+  T omega_r_speed_loop;          // omega_r low-passed for the speed PI [pu electrical]
   T omega_e;                     // stator frequency [pu]
   T omega_s;                     // slip [pu]
   T torque_ref;                  // [pu]
@@ -109,7 +110,7 @@ struct DriveState {
   int32_t snapshot_count;        // valid samples (<= kSnapshotLength)
   DriveState()
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
-        theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
+        theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_r_speed_loop(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
         torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag_sq(T(0.0f)), iq_current_max(T(0.0f)),
         iq_current_max_id(T(0.0f)), iq_current_max_valid(false), speed_ref(T(0.0f)), clipped(false),
         stall_last_speed(T(0.0f)), stall_accel(T(0.0f)), stall_count(0), current_sum_count(0), fault_channel(-1),
@@ -147,6 +148,7 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.theta_e = T(0.0f);
   s.theta_slip = T(0.0f);
   s.omega_r = T(0.0f);
+  s.omega_r_speed_loop = T(0.0f);
   s.omega_e = T(0.0f);
   s.omega_s = T(0.0f);
   s.torque_ref = T(0.0f);
@@ -209,6 +211,9 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
     s.theta_e = num::wrap_pi(theta_rotor + s.theta_slip);
   }
   if (protection::overspeed_check(p, s)) return false;
+  // The speed PI sees the estimate through a low-pass a quarter of the loop's period (drive_params.h):
+  // its proportional gain would pass the estimate's ISR-rate noise straight into the torque.
+  s.omega_r_speed_loop = s.omega_r_speed_loop + p.speed_feedback_filter * (s.omega_r - s.omega_r_speed_loop);
 
   const num::Complex<T> unit = num::unit_vector(s.theta_e);
   s.i_dq = ctl::park(s.i_ab, unit);
@@ -256,7 +261,7 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
       const T k_t = p.torque_per_current_flux * lam;
       const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
       const T t_hi = num::min_of(p.torque_limit, k_t * iq_hi);
-      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r, t_lo, t_hi);
+      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r_speed_loop, t_lo, t_hi);
       if (protection::stall_check(p, s, num::min_of(p.torque_limit, k_t * iq_current_max))) return false;
     }
     iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);

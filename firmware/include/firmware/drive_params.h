@@ -63,6 +63,7 @@ struct DriveParams {
   T stall_speed_error;         // [pu]
   T stall_min_accel;           // [pu per speed-loop step]
   T stall_filter;              // h_speed / tau
+  T speed_feedback_filter;     // 1 - exp(-h / tau_f) per ISR, the speed PI's feedback low-pass
   int32_t stall_steps;         // speed-loop steps
   T open_phase_current;        // [pu]
   T open_phase_filter;         // h / (1 / alpha_c + 1.5 h): the current loop's response per step
@@ -76,6 +77,8 @@ struct DriveParams {
 
 // Flux-trim integral gain times the rotor time constant (see make_drive_params).
 const float kFluxTrimGainTr = 2.5f;
+// The speed PI's feedback low-pass has its corner this many times above the loop's bandwidth.
+const float kSpeedFeedbackFilterRatio = 8.0f;
 // The zero-frequency guard acts above 10 % of rated torque (the Rs adaptation's torque gate).
 const float kZeroFrequencyMinTorque = 0.1f;
 
@@ -148,6 +151,13 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.speed.pi_low_speed = p.speed.scheduled ? speed_pi_gains<T>(a_low, m, b, h_speed) : p.speed.pi;
   p.speed.low_speed_limit = T(c.control.low_speed_limit / b.mech_speed);
   p.speed.low_speed_blend = T(num::max_of(c.control.low_speed_blend, 1.0e-3f) / b.mech_speed);
+  // Speed feedback low-pass: tau_f = 1 / (4 alpha), alpha the larger of the two speed-loop
+  // bandwidths (sensorless only; the encoder speed has its own tracking loop).
+  {
+    const float a_fast = num::max_of(c.control.speed_bandwidth, c.control.speed_bandwidth_low_speed);
+    const bool sensorless = c.mode == kModeSensorless;
+    p.speed_feedback_filter = T(sensorless ? 1.0f - expf(-h * kSpeedFeedbackFilterRatio * a_fast) : 1.0f);
+  }
   p.speed.max_accel_step = T(c.control.max_accel * h_speed / b.mech_speed);
 
   p.flux_model.decay = T(1.0f - expf(-h / t_r));
