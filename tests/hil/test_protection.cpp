@@ -16,6 +16,10 @@ TEST(Protection, StallTripsARunawayTheEstimatorCannotSee) {
   auto sc = afo::host::load_scenario(afo::test::source_path("scenarios/regen_15rads_rated_ideal.toml"));
   sc.research.gain_design = afo::est::research::kGainPolePlacement;  // the paper's pole placement
   sc.drive.estimator.pole_factor = 1.5f;
+  // Without the zero-frequency guard (docs/equations.md 8.9): its flux dip on the way up through
+  // the rated-flux zero point keeps this pole-placement drive from losing the rotor, and the test
+  // needs the runaway.
+  sc.drive.control.zero_frequency_margin = 0.0f;
   sc.duration = 3.0;
   afo::host::HilSimulation sim(sc);
   double trip_time = -1.0, max_current_after = 0.0, speed_at_trip = 0.0;
