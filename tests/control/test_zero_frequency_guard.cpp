@@ -1,4 +1,4 @@
-// control/zero_frequency_guard.h (docs/equations.md 8.9): regenerating near the speed where the
+// control/zero_frequency_guard.h (docs/equations.md 8.10): regenerating near the speed where the
 // slip cancels the rotor frequency, the flux is lowered so that the steady stator frequency
 // omega_r + omega_s0 / x stays k |omega_s0| on the slip's side; above the hand-over it is rated
 // flux with the stator frequency on the rotor's side, with hysteresis; motoring, light load and

@@ -3,7 +3,7 @@
 // flux, held for 60 s after a 2 s approach. Must show, both variants, on 10 ms means of the
 // full-rate trace over the whole 60 s: no trip, |omega_hat - omega_m| <= 0.5 and
 // |omega_m - omega_ref| <= 0.5 rad/s mech. The zero-frequency guard (control/zero_frequency_guard.h,
-// docs/equations.md 8.9) keeps the drive off the unobservable point; without it
+// docs/equations.md 8.10) keeps the drive off the unobservable point; without it
 // (control.zero_frequency_margin = 0) the estimate drifts away (5.7 ideal, 31.6 rad/s realistic).
 #include <gtest/gtest.h>
 

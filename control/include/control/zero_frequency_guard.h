@@ -1,7 +1,7 @@
 #ifndef AFODRIVE_CONTROL_ZERO_FREQUENCY_GUARD_H
 #define AFODRIVE_CONTROL_ZERO_FREQUENCY_GUARD_H
 // Keeps a regenerating drive off zero stator frequency, where the speed is unobservable
-// (docs/equations.md 8.9).
+// (docs/equations.md 8.10).
 //
 // In steady state omega_e = omega_r + omega_s0 / x, with omega_s0 = c T* the slip of the torque
 // reference at rated flux and x = (lam / lam_rated)^2: at a given torque and speed the slip moves

@@ -15,11 +15,26 @@
 #include "control/voltage_limit.h"
 #include "estimator/adaptive_flux_observer.h"
 #include "firmware/drive_config.h"
+#include "firmware/identify/identify_params.h"
 #include "firmware/per_unit.h"
 #include "firmware/scalar_groups.h"
 
 namespace afo {
 namespace fw {
+
+// The slow tasks (firmware/drive.h, docs/equations.md 8.9), each run once per slow-task period in
+// its own slot.
+enum SlowTask {
+  kSlowTaskSpeed = 0,      // speed PI and stall check
+  kSlowTaskLimits = 1,     // flux reference with field weakening, voltage and current limits of i_q
+  kSlowTaskBalance = 2,    // current-sensor gain mismatch
+  kSlowTaskOpenPhase = 3,  // the open-phase rule (protection/open_phase.h)
+  kSlowTaskCount = 4
+};
+// The slot of each task in a period of four ISRs; with N below four, slot mod N. (The observer's Rs
+// law stays at the full rate: subsampled, with its gain for the period, its estimate's noise doubled
+// at N = 4, and the low-speed speed estimate with it.)
+const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 3};
 
 template <typename T>
 struct DriveParams {
@@ -33,7 +48,8 @@ struct DriveParams {
   uint16_t pwm_period_counts;
   int16_t calibration_samples;
   int32_t magnetise_steps;
-  int16_t speed_decimation;
+  int16_t speed_decimation;    // slow-task period in ISRs, N (firmware/drive.h, SlowTask)
+  int16_t slow_task_slot[kSlowTaskCount];  // kSlowTaskSlot mod N
   // blocks
   ctl::CurrentControllerParams<T> current;
   ctl::SpeedControllerParams<T> speed;
@@ -44,6 +60,7 @@ struct DriveParams {
   ctl::ModulatorParams<T> modulator;
   ctl::CurrentBalanceParams<T> current_balance;
   ctl::EncoderSpeedParams<T> encoder;
+  identify::IdentifyParams identify;  // the identification run (firmware/identify/)
   // The estimator group's scalar (firmware/scalar_groups.h).
   est::ObserverParams<typename EstimatorScalar<T>::type> observer;
   typename EstimatorScalar<T>::type rs_nominal;   // [pu]
@@ -66,8 +83,8 @@ struct DriveParams {
   T speed_feedback_filter;     // 1 - exp(-h / tau_f) per ISR, the speed PI's feedback low-pass
   int32_t stall_steps;         // speed-loop steps
   T open_phase_current;        // [pu]
-  T open_phase_filter;         // h / (1 / alpha_c + 1.5 h): the current loop's response per step
-  int32_t open_phase_steps;    // informative samples, 0 = off
+  T open_phase_filter;         // N h / (1 / alpha_c + 1.5 h): the current loop's response per slow-task period
+  int32_t open_phase_steps;    // informative samples (one per slow-task period), 0 = off
   T current_sum_max;           // [pu]
   T current_sum_rel;           // fraction of the largest phase current added to the threshold
   int32_t current_sum_steps;   // ISR periods, 0 = off
@@ -129,6 +146,11 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.calibration_samples = c.board.calibration_samples;
   p.magnetise_steps = static_cast<int32_t>(c.control.magnetise_time / h);
   p.speed_decimation = c.control.speed_decimation > 0 ? c.control.speed_decimation : 1;
+  // The slow tasks (speed loop, stall check, flux reference and limits, current balance, open-phase
+  // rule) run once per slow-task period N h (docs/equations.md 8.9): their gains per step are for it.
+  const float h_slow = h * static_cast<float>(p.speed_decimation);
+  for (int16_t k = 0; k < kSlowTaskCount; ++k)
+    p.slow_task_slot[k] = static_cast<int16_t>(kSlowTaskSlot[k] % p.speed_decimation);
 
   // Current loop: IMC design kp = a L_sigma, ki = a R_sigma (docs/equations.md). The loop has a
   // delay of 1.5 h (one period of computation, half a period of PWM averaging), which turns the
@@ -144,7 +166,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
 
   // Speed loop: double pole at -alpha_s for J s^2 + kp s + ki (docs/equations.md), in per unit:
   // torque T_b per mechanical speed omega_b/p_p.
-  const float h_speed = h * static_cast<float>(p.speed_decimation);
+  const float h_speed = h_slow;
   p.speed.pi = speed_pi_gains<T>(c.control.speed_bandwidth, m, b, h_speed);
   const float a_low = c.control.speed_bandwidth_low_speed;
   p.speed.scheduled = a_low > 0.0f && c.control.low_speed_blend > 0.0f;
@@ -185,9 +207,9 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   // field weakening designed at half the rated torque, let generic_2p2kw cycle 140..151 rad/s at
   // rated load and speed; 0.82 / T_r stopped that but left the 18.5 and 75 kW motors 14..20 rad/s
   // short at 1.5 x rated speed.
-  p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h);
+  p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h_slow);
   p.flux_ref.omega_fw = T(w_lo / b.speed);
-  // Zero-frequency guard (docs/equations.md 8.9): omega_s0 = (Lm/T_r) i_q / lam_rated with
+  // Zero-frequency guard (docs/equations.md 8.10): omega_s0 = (Lm/T_r) i_q / lam_rated with
   // i_q = T / ((Lm/Lr) lam_rated), per unit.
   {
     const float lam_pu = m.rated_flux / b.flux;
@@ -196,7 +218,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
     p.zero_frequency.margin = T(k);
     p.zero_frequency.hand_over = T(1.0f + 1.5f * k);
     p.zero_frequency.release = T(1.0f + k);
-    p.zero_frequency.filter = T(1.0f - expf(-h / t_r));
+    p.zero_frequency.filter = T(1.0f - expf(-h_slow / t_r));  // a slow task (kSlowTaskLimits)
     p.zero_frequency.min_slip = p.zero_frequency.slip_per_torque * T(kZeroFrequencyMinTorque * m.rated_torque / b.torque);
   }
 
@@ -206,7 +228,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.voltage_limit.lm_over_ls = T(m.lm / m.ls);
   p.voltage_limit.rs = T(m.rs * z_to_pu);
   p.voltage_limit.min_speed = T(0.05f);
-  p.voltage_limit.filter = T(h / 2.0e-3f);  // 2 ms
+  p.voltage_limit.filter = T(h_slow / 2.0e-3f);  // 2 ms
 
   p.modulator.dead_time_fraction = T(c.board.dead_time * c.board.pwm_frequency);
   p.modulator.device_drop = T(c.board.device_drop / b.voltage);
@@ -217,8 +239,8 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   {
     const float tau = p.current_balance.enabled ? c.control.current_balance_time : 1.0f;
     const float scale = static_cast<float>(ctl::kCurrentBalanceScale);
-    p.current_balance.step = T(scale * 2.0f * h / tau);
-    p.current_balance.offset_step = T(scale * h / tau);
+    p.current_balance.step = T(scale * 2.0f * h_slow / tau);
+    p.current_balance.offset_step = T(scale * h_slow / tau);
     const float i_min = 0.05f * c.motor.max_current / b.current;  // 5 % of the current limit
     p.current_balance.min_current_sq = T(i_min * i_min);
     p.current_balance.limit = T(scale * 0.05f);
@@ -309,9 +331,10 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.stall_filter = T(h_speed / 0.05f);
   p.stall_steps = static_cast<int32_t>(c.protection.stall_time / h_speed);
   p.open_phase_current = T(c.protection.open_phase_current / b.current);
-  p.open_phase_steps = static_cast<int32_t>(c.protection.open_phase_time / h + 0.5f);
+  // A slow task (firmware/drive.h): samples once per slow-task period.
+  p.open_phase_steps = static_cast<int32_t>(c.protection.open_phase_time / h_slow + 0.5f);
   // The current loop's closed-loop time constant 1 / alpha_c + 1.5 h (docs/equations.md 8.1).
-  p.open_phase_filter = T(h / (1.0f / c.control.current_bandwidth + delay));
+  p.open_phase_filter = T(h_slow / (1.0f / c.control.current_bandwidth + delay));
   // At least 4 counts: three channels' quantisation alone can leave 1.5 counts in the sum.
   const float sum_max = c.protection.current_sum_max / b.current;
   p.current_sum_max = T(sum_max > 4.0f / half_range ? sum_max : 4.0f / half_range);
@@ -323,6 +346,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
                        : budget_ticks > 4.0e9f ? static_cast<uint32_t>(4000000000UL)
                                               : static_cast<uint32_t>(budget_ticks + 0.5f);
   p.rs_clamp_steps = static_cast<int32_t>(c.protection.rs_clamp_time / h + 0.5f);
+  p.identify = identify::make_identify_params(c, b);
   return p;
 }
 
