@@ -12,6 +12,7 @@
 namespace {
 using afo::ctl::ZeroFrequencyParams;
 using afo::ctl::ZeroFrequencyState;
+using afo::ctl::zero_frequency_band;
 using afo::ctl::zero_frequency_flux;
 
 const float kMargin = 0.3f;
@@ -21,6 +22,7 @@ ZeroFrequencyParams<float> params(float k = kMargin) {
   p.margin = k;
   p.hand_over = 1.0f + 1.5f * k;
   p.release = 1.0f + k;
+  p.band_start = 1.0f - k;
   p.min_slip = 0.05f * 0.1f;  // 10 % of a 1 pu torque
   p.filter = 1.0f;            // unfiltered: each call sees its own inputs
   return p;
@@ -114,4 +116,21 @@ TEST(ZeroFrequencyGuard, LowPassKeepsTheBranchUnderNoise) {
     }
   }
 }
+// The band in which the Rs law freezes: regenerating above 10 % torque, (1 - k) .. (1 + 3k/2) of
+// the slip, on the unfiltered inputs; outside it (standstill under load, the rotor's side past
+// the hand-over, motoring, light load, k = 0, NaN) the Rs law runs.
+TEST(ZeroFrequencyGuard, BandOfTheRsFreeze) {
+  const ZeroFrequencyParams<float> p = params();
+  for (float torque : {-1.0f, 1.0f}) {
+    const float slip = 0.05f * torque;
+    for (float ratio : {0.75f, 1.0f, 1.4f}) EXPECT_TRUE(zero_frequency_band(p, torque, -ratio * slip)) << ratio;
+    for (float ratio : {0.0f, 0.65f, 1.5f, 3.0f}) EXPECT_FALSE(zero_frequency_band(p, torque, -ratio * slip)) << ratio;
+    EXPECT_FALSE(zero_frequency_band(p, torque, slip));  // motoring
+  }
+  EXPECT_FALSE(zero_frequency_band(p, -0.05f, 0.05f * 0.05f));  // 5 % torque
+  EXPECT_FALSE(zero_frequency_band(params(0.0f), -1.0f, 0.05f));
+  EXPECT_FALSE(zero_frequency_band(p, std::nanf(""), 0.05f));
+  EXPECT_FALSE(zero_frequency_band(p, -1.0f, std::nanf("")));
+}
+
 }  // namespace

@@ -28,6 +28,7 @@ struct ZeroFrequencyParams {
   T margin;           // k: the stator frequency kept on the slip side, fraction of the slip; 0 = off
   T hand_over;        // 1 + 3k/2: to the rotor's side above this |omega_r| / |omega_s0|
   T release;          // 1 + k: back to the slip branch below it
+  T band_start;       // 1 - k: below this |omega_r| / |omega_s0| the slip branch keeps rated flux
   T min_slip;         // the guard acts only above this |omega_s0| [pu]: at light load the zero point
                       // is near standstill, where the zero-speed hold needs rated flux
   T filter;           // 1 - exp(-h / T_r): the inputs' low-pass per step
@@ -62,6 +63,23 @@ inline T zero_frequency_flux(const ZeroFrequencyParams<T>& p, ZeroFrequencyState
   const T x = num::div(a_slip, a_speed + p.margin * a_slip);  // regenerating: both are non-zero
   if (!(x < one)) return one;
   return num::sqrt(x);
+}
+
+// True while the drive regenerates in the guard's band, (1 - k) |omega_s0| < |omega_r| <
+// (1 + 3k/2) |omega_s0| with the slip above min_slip against the rotation, from the unfiltered
+// torque reference and speed estimate (the guard's own inputs lag by T_r). There the flux
+// reference is a function of the speed estimate, and the stator frequency is at most (3k/2)
+// |omega_s0| from zero, where the estimator's slowest mode decays over seconds: the Rs law's
+// quasi-steady, fixed-flux linearisation (estimator/rs_adaptation.h) does not hold, and it takes
+// the decaying speed error for an Rs error (docs/equations.md 8.10). The Rs law freezes there.
+template <typename T>
+inline bool zero_frequency_band(const ZeroFrequencyParams<T>& p, T torque_ref, T omega_r) {
+  if (!(p.margin > T(0.0f))) return false;
+  const T slip = p.slip_per_torque * torque_ref;
+  const T a_slip = num::abs(slip);
+  const T a_speed = num::abs(omega_r);
+  return slip * omega_r < T(0.0f) && a_slip > p.min_slip && a_speed > p.band_start * a_slip &&
+         a_speed < p.hand_over * a_slip;
 }
 
 }  // namespace ctl

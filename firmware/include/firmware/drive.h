@@ -227,7 +227,9 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // 6 noise seeds of Fig. 11 to its mirror solution, the same terminal behaviour with Rs a few per
   // cent low and the rotor turning; none with this rule.)
   oin.adapt_speed = !magnetising || p.mode != kModeSensorless;
-  oin.adapt_rs = cmd.rs_adaptation && !magnetising;
+  // Regenerating near zero stator frequency the Rs law freezes (control/zero_frequency_guard.h).
+  oin.adapt_rs = cmd.rs_adaptation && !magnetising &&
+                 !(p.mode == kModeSensorless && ctl::zero_frequency_band(p.zero_frequency, s.torque_ref, s.omega_r));
   est::observer_step_with(laws, p.observer, s.observer, oin);
   if (protection::estimator_check(s)) return false;
   if (protection::rs_clamp_check(p, s, oin.adapt_rs)) return false;

@@ -218,6 +218,7 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
     p.zero_frequency.margin = T(k);
     p.zero_frequency.hand_over = T(1.0f + 1.5f * k);
     p.zero_frequency.release = T(1.0f + k);
+    p.zero_frequency.band_start = T(1.0f - k);
     p.zero_frequency.filter = T(1.0f - expf(-h_slow / t_r));  // a slow task (kSlowTaskLimits)
     p.zero_frequency.min_slip = p.zero_frequency.slip_per_torque * T(kZeroFrequencyMinTorque * m.rated_torque / b.torque);
   }
