@@ -54,6 +54,7 @@ struct DriveState {
   T theta_e;                     // field angle at this sample [rad]
   T theta_slip;                  // sensored: slip angle added to the rotor angle [rad]
   T omega_r;                     // speed used by the control [pu electrical]
+  T omega_r_speed_loop;          // omega_r low-passed for the speed PI [pu electrical]
   T omega_e;                     // stator frequency [pu]
   T omega_s;                     // slip [pu]
   T torque_ref;                  // [pu]
@@ -84,6 +85,7 @@ struct DriveState {
   ctl::SpeedControllerState<T> speed;
   ctl::RotorFluxModelState<T> flux_model;
   ctl::FluxReferenceState<T> flux_ref_state;
+  ctl::ZeroFrequencyState<T> zero_frequency;
   ctl::VoltageLimitState<T> voltage_limit;
   ctl::EncoderSpeedState<T> encoder;
   ctl::CurrentBalanceState<T> current_balance;  // sensor gain mismatch, kept like the offsets
@@ -114,7 +116,7 @@ struct DriveState {
   identify::IdentifyState identify;  // the identification run and its result record (firmware/identify/)
   DriveState()
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
-        theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
+        theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_r_speed_loop(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
         torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag_sq(T(0.0f)), iq_current_max(T(0.0f)),
         iq_current_max_id(T(0.0f)), iq_current_max_valid(false), id_ref_flux(T(0.0f)), iq_motoring(T(0.0f)),
         iq_generating(T(0.0f)), speed_ref(T(0.0f)), clipped(false),
@@ -164,11 +166,13 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.speed = ctl::SpeedControllerState<T>();
   s.flux_model = ctl::RotorFluxModelState<T>();
   s.flux_ref_state = ctl::FluxReferenceState<T>();
+  s.zero_frequency = ctl::ZeroFrequencyState<T>();
   s.voltage_limit = ctl::VoltageLimitState<T>();
   est::observer_reset(p.observer, s.observer, p.rs_initial);
   s.theta_e = T(0.0f);
   s.theta_slip = T(0.0f);
   s.omega_r = T(0.0f);
+  s.omega_r_speed_loop = T(0.0f);
   s.omega_e = T(0.0f);
   s.omega_s = T(0.0f);
   s.torque_ref = T(0.0f);
@@ -223,7 +227,9 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // 6 noise seeds of Fig. 11 to its mirror solution, the same terminal behaviour with Rs a few per
   // cent low and the rotor turning; none with this rule.)
   oin.adapt_speed = !magnetising || p.mode != kModeSensorless;
-  oin.adapt_rs = cmd.rs_adaptation && !magnetising;
+  // Regenerating near zero stator frequency the Rs law freezes (control/zero_frequency_guard.h).
+  oin.adapt_rs = cmd.rs_adaptation && !magnetising &&
+                 !(p.mode == kModeSensorless && ctl::zero_frequency_band(p.zero_frequency, s.torque_ref, s.omega_r));
   est::observer_step_with(laws, p.observer, s.observer, oin);
   if (protection::estimator_check(s)) return false;
   if (protection::rs_clamp_check(p, s, oin.adapt_rs)) return false;
@@ -236,6 +242,9 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
     s.theta_e = num::wrap_pi(theta_rotor + s.theta_slip);
   }
   if (protection::overspeed_check(p, s)) return false;
+  // The speed PI sees the estimate through a low-pass a quarter of the loop's period (drive_params.h):
+  // its proportional gain would pass the estimate's ISR-rate noise straight into the torque.
+  s.omega_r_speed_loop = s.omega_r_speed_loop + p.speed_feedback_filter * (s.omega_r - s.omega_r_speed_loop);
 
   const num::Complex<T> unit = num::unit_vector(s.theta_e);
   s.i_dq = ctl::park(s.i_ab, unit);
@@ -255,6 +264,10 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
     const T v_margin = p.flux_ref.voltage_margin * v_max;
     const T v_mag = s.flux_ref_state.trim < zero || !(s.v_mag_sq < v_margin * v_margin) ? num::sqrt(s.v_mag_sq) : zero;
     s.flux_ref = ctl::flux_reference(p.flux_ref, s.flux_ref_state, s.omega_e, v_mag, v_max, vl.flux_floor);
+    // Regenerating near zero stator frequency: less flux, more slip (docs/equations.md 8.10).
+    if (p.mode == kModeSensorless && !magnetising)
+      s.flux_ref = num::min_of(s.flux_ref, p.flux_ref.rated_flux * ctl::zero_frequency_flux(p.zero_frequency, s.zero_frequency,
+                                                                                             s.torque_ref, s.omega_r));
     const T id_flux = num::min_of(num::div(s.flux_ref, p.flux_model.lm_pu), p.max_current);
     // The torque current the current limit leaves, sqrt(I_max^2 - i_d*^2): i_d* changes only with
     // the flux reference (field weakening), so the root is cached with the i_d* it belongs to.
@@ -291,7 +304,7 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
       const T k_t = p.torque_per_current_flux * lam;
       const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
       const T t_hi = num::min_of(p.torque_limit, k_t * iq_hi);
-      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r, t_lo, t_hi);
+      s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r_speed_loop, t_lo, t_hi);
       if (protection::stall_check(p, s, num::min_of(p.torque_limit, k_t * iq_current_max), loop_limited)) return false;
     }
     iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);

@@ -8,6 +8,7 @@
 #include "control/current_controller.h"
 #include "control/encoder_speed.h"
 #include "control/flux_reference.h"
+#include "control/zero_frequency_guard.h"
 #include "control/modulator.h"
 #include "control/rotor_flux_model.h"
 #include "control/speed_controller.h"
@@ -54,6 +55,7 @@ struct DriveParams {
   ctl::SpeedControllerParams<T> speed;
   ctl::RotorFluxModelParams<T> flux_model;
   ctl::FluxReferenceParams<T> flux_ref;
+  ctl::ZeroFrequencyParams<T> zero_frequency;
   ctl::VoltageLimitParams<T> voltage_limit;
   ctl::ModulatorParams<T> modulator;
   ctl::CurrentBalanceParams<T> current_balance;
@@ -78,6 +80,7 @@ struct DriveParams {
   T stall_speed_error;         // [pu]
   T stall_min_accel;           // [pu per speed-loop step]
   T stall_filter;              // h_speed / tau
+  T speed_feedback_filter;     // 1 - exp(-h / tau_f) per ISR, the speed PI's feedback low-pass
   int32_t stall_steps;         // speed-loop steps
   T open_phase_current;        // [pu]
   T open_phase_filter;         // N h / (1 / alpha_c + 1.5 h): the current loop's response per slow-task period
@@ -91,6 +94,10 @@ struct DriveParams {
 
 // Flux-trim integral gain times the rotor time constant (see make_drive_params).
 const float kFluxTrimGainTr = 2.5f;
+// The speed PI's feedback low-pass has its corner this many times above the loop's bandwidth.
+const float kSpeedFeedbackFilterRatio = 8.0f;
+// The zero-frequency guard acts above 10 % of rated torque (the Rs adaptation's torque gate).
+const float kZeroFrequencyMinTorque = 0.1f;
 
 namespace detail {
 // Steady-state stator voltage magnitude in the field frame at rated flux lam, torque te and
@@ -166,6 +173,13 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.speed.pi_low_speed = p.speed.scheduled ? speed_pi_gains<T>(a_low, m, b, h_speed) : p.speed.pi;
   p.speed.low_speed_limit = T(c.control.low_speed_limit / b.mech_speed);
   p.speed.low_speed_blend = T(num::max_of(c.control.low_speed_blend, 1.0e-3f) / b.mech_speed);
+  // Speed feedback low-pass: tau_f = 1 / (4 alpha), alpha the larger of the two speed-loop
+  // bandwidths (sensorless only; the encoder speed has its own tracking loop).
+  {
+    const float a_fast = num::max_of(c.control.speed_bandwidth, c.control.speed_bandwidth_low_speed);
+    const bool sensorless = c.mode == kModeSensorless;
+    p.speed_feedback_filter = T(sensorless ? 1.0f - expf(-h * kSpeedFeedbackFilterRatio * a_fast) : 1.0f);
+  }
   p.speed.max_accel_step = T(c.control.max_accel * h_speed / b.mech_speed);
 
   p.flux_model.decay = T(1.0f - expf(-h / t_r));
@@ -195,6 +209,19 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   // short at 1.5 x rated speed.
   p.flux_ref.trim_gain_step = T(kFluxTrimGainTr / t_r * h_slow);
   p.flux_ref.omega_fw = T(w_lo / b.speed);
+  // Zero-frequency guard (docs/equations.md 8.10): omega_s0 = (Lm/T_r) i_q / lam_rated with
+  // i_q = T / ((Lm/Lr) lam_rated), per unit.
+  {
+    const float lam_pu = m.rated_flux / b.flux;
+    const float k = c.control.zero_frequency_margin;
+    p.zero_frequency.slip_per_torque = T(m.lm / t_r * b.current / (b.flux * b.speed) / (m.lm / m.lr * lam_pu * lam_pu));
+    p.zero_frequency.margin = T(k);
+    p.zero_frequency.hand_over = T(1.0f + 1.5f * k);
+    p.zero_frequency.release = T(1.0f + k);
+    p.zero_frequency.band_start = T(1.0f - k);
+    p.zero_frequency.filter = T(1.0f - expf(-h_slow / t_r));  // a slow task (kSlowTaskLimits)
+    p.zero_frequency.min_slip = p.zero_frequency.slip_per_torque * T(kZeroFrequencyMinTorque * m.rated_torque / b.torque);
+  }
 
   const float l_to_pu = b.current / b.flux;
   p.voltage_limit.ls = T(m.ls * l_to_pu);
