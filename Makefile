@@ -71,13 +71,14 @@ bench: build
 # executions, or FUZZ_SECONDS per target if that is set and ends first, on a fresh copy of its seed
 # corpus, one after the other; prints executions and coverage per target and fails on the first
 # finding (its input is kept in build/PRESET/fuzz_runs_KIND/artifacts). make test runs the same
-# targets for a few seconds each.
+# targets for a few seconds each. A smaller allocator quarantine and shorter allocation stacks cut
+# the sanitizer's share of each execution by about a quarter (docs/performance.md section 7).
 FUZZ_RUNS ?= 1000000
 FUZZ_SECONDS ?=
 FUZZ_TARGETS := motor scenario trace design replay
 fuzz: build
 	@for k in $(FUZZ_TARGETS); do \
-	  ASAN_OPTIONS=detect_leaks=1 cmake -DFUZZER=build/$(PRESET)/fuzz/fuzz_$$k -DSEEDS=tests/fuzz/corpus/$$k \
+	  ASAN_OPTIONS=detect_leaks=1:quarantine_size_mb=8:malloc_context_size=4 cmake -DFUZZER=build/$(PRESET)/fuzz/fuzz_$$k -DSEEDS=tests/fuzz/corpus/$$k \
 	    -DWORK=build/$(PRESET)/fuzz_runs_$$k -DRUNS=$(FUZZ_RUNS) -DSECONDS=$(FUZZ_SECONDS) -DROOT=$(CURDIR) \
 	    -P tests/fuzz/run_fuzzer.cmake || exit 1; \
 	done
