@@ -103,14 +103,13 @@ inline void rs_adaptation_apply(const RsAdaptationParams<T>& p, RsAdaptationStat
   s.at_limit = !(s.integral > p.rs_min) || !(s.integral < p.rs_max);
 }
 
-// Whether the projection is well conditioned: |sin angle(g_w, g_R)| = |cross(u, v)| / (|u| |v|)
-// above p.min_sin_angle, compared as squares (no root: a Q-format one costs about 200
-// instructions). Scale invariant. In the estimator group's Q26 (LSB 1.5e-8) the squared sides keep
+// Whether the projection is well conditioned: |sin angle(g_w, g_R)| = |across| / (|u| |v|), with
+// across = cross(u, v) (formed once by the caller, which divides by it), above p.min_sin_angle,
+// compared as squares (no root: a Q-format one costs about 200 instructions). Scale invariant. In the estimator group's Q26 (LSB 1.5e-8) the squared sides keep
 // two digits down to |u| |v| = 1e-3 (the directions are scaled to O(1) in rs_error_directions),
 // enough for a threshold.
 template <typename T>
-inline bool rs_well_conditioned(const RsAdaptationParams<T>& p, const RsErrorDirections<T>& dir) {
-  const T across = num::cross(dir.u, dir.v);
+inline bool rs_well_conditioned(const RsAdaptationParams<T>& p, const RsErrorDirections<T>& dir, T across) {
   return across * across > (p.min_sin_angle * p.min_sin_angle) * (num::norm2(dir.u) * num::norm2(dir.v));
 }
 
@@ -119,7 +118,8 @@ inline bool rs_well_conditioned(const RsAdaptationParams<T>& p, const RsErrorDir
 template <typename T>
 inline T rs_error_decoupled(const RsAdaptationParams<T>& p, RsAdaptationState<T>& s, const num::Complex<T>& e,
                             const RsErrorDirections<T>& dir) {
-  if (rs_well_conditioned(p, dir)) return num::div(num::cross(dir.u, dir.det * e), dir.v_scale * num::cross(dir.u, dir.v));
+  const T across = num::cross(dir.u, dir.v);
+  if (rs_well_conditioned(p, dir, across)) return num::div(num::cross(dir.u, dir.det * e), dir.v_scale * across);
   s.active = false;
   return T(0.0f);
 }
