@@ -1,6 +1,6 @@
 # afodrive-design: observer gains, G(s), Routh-Hurwitz regions, sensitivity, stability
 # maps. Host only (Eigen, double). The library is shared by the program and tests/design.
-add_library(afo_design STATIC src/analysis.cpp src/design_file.cpp)
+add_library(afo_design STATIC src/analysis.cpp src/design_file.cpp src/gain_design.cpp)
 target_include_directories(afo_design PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(afo_design PUBLIC afo_config afo_estimator_research Eigen3::Eigen PRIVATE afo_warnings)
 

@@ -17,7 +17,7 @@ set(AFO_PARSER_SOURCES
   ${AFO_ROOT}/hal/host/src/scenario_firmware.cpp ${AFO_ROOT}/hal/host/src/drive_config_io.cpp ${AFO_ROOT}/hal/host/src/trace.cpp
   ${AFO_ROOT}/hal/host/src/fixed_point_check.cpp)
 # Sources beyond the parsers that the design and replay entry points need.
-set(AFO_FUZZ_DESIGN_SOURCES ${AFO_ROOT}/estimator/design/src/design_file.cpp ${AFO_ROOT}/estimator/design/src/analysis.cpp)
+set(AFO_FUZZ_DESIGN_SOURCES ${AFO_ROOT}/estimator/design/src/design_file.cpp ${AFO_ROOT}/estimator/design/src/gain_design.cpp)
 set(AFO_FUZZ_REPLAY_SOURCES ${AFO_ROOT}/hal/host/src/estimator_replay.cpp ${AFO_ROOT}/hal/host/src/trace_stats.cpp)
 # The parsers are compiled once, with the fuzzer's coverage instrumentation and the sanitizers, into
 # a static library that every target links (each target differs only in its entry point, src/fuzz_inputs.cpp).

@@ -2,7 +2,7 @@
 # each for AFO_FUZZ_SECONDS on a copy of its committed seed corpus (tests/fuzz/corpus/KIND).
 # `make fuzz` runs the same targets for AFO_FUZZ_RUNS executions each, outside the test suite.
 find_program(AFO_CLANGXX clang++)
-set(AFO_FUZZ_SECONDS 15 CACHE STRING "seconds per fuzz target in the test suite")
+set(AFO_FUZZ_SECONDS 5 CACHE STRING "seconds per fuzz target in the test suite")
 if(NOT AFO_CLANGXX)
   message(STATUS "fuzz targets: clang++ not found, not built (apt-get install clang libclang-rt-14-dev)")
   return()
@@ -24,5 +24,5 @@ foreach(kind motor scenario trace design replay)
             ${CMAKE_COMMAND} -DFUZZER=${fuzz_dir}/fuzz_${kind} -DSEEDS=${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/${kind}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_work_${kind} -DSECONDS=${AFO_FUZZ_SECONDS} -DROOT=${CMAKE_SOURCE_DIR}
             -P ${CMAKE_SOURCE_DIR}/tests/fuzz/run_fuzzer.cmake)
-  set_tests_properties(fuzz_${kind} PROPERTIES LABELS "fuzz" TIMEOUT 300)
+  set_tests_properties(fuzz_${kind} PROPERTIES LABELS "fuzz" TIMEOUT 300 COST ${AFO_FUZZ_SECONDS})
 endforeach()

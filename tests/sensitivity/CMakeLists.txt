@@ -5,5 +5,6 @@ if(AFO_SYSTEM_PYTHON)
   add_test(NAME paper_sensitivity_rs
     COMMAND ${AFO_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tools/sensitivity/paper_sensitivity_rs.py
             ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out --jobs 2)
-  set_tests_properties(paper_sensitivity_rs PROPERTIES TIMEOUT 900 LABELS "scenario")
+  # COST: one of the longest tests (two processes), started first by `ctest -j`.
+  set_tests_properties(paper_sensitivity_rs PROPERTIES TIMEOUT 900 LABELS "scenario" COST 30 PROCESSORS 2)
 endif()

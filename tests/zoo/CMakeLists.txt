@@ -9,4 +9,11 @@
 add_executable(test_zoo test_zoo.cpp test_zoo_faults.cpp)
 target_link_libraries(test_zoo PRIVATE afo_zoo GTest::gtest_main afo_warnings)
 target_compile_definitions(test_zoo PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(test_zoo DISCOVERY_TIMEOUT 60 TEST_FILTER "-*chapman_75kw*:*modelica_18p5kw*" PROPERTIES LABELS "zoo" TIMEOUT 900)
+gtest_discover_tests(test_zoo DISCOVERY_TIMEOUT 60 TEST_FILTER "-*chapman_75kw*:*modelica_18p5kw*:ZooSaturating.*"
+                     PROPERTIES LABELS "zoo" TIMEOUT 900)
+# The saturating motor's reversal is the suite's longest closed-loop run (8 s optimised, 44 s under
+# the sanitizers): label "slow" only (the sanitizer preset lists it and leaves it to the release
+# preset; a second label would not survive gtest_discover_tests, which splits list properties),
+# and a COST so that `ctest -j` starts it first even without the timing of an earlier run.
+gtest_discover_tests(test_zoo DISCOVERY_TIMEOUT 60 TEST_FILTER "ZooSaturating.*"
+                     PROPERTIES LABELS "slow" TIMEOUT 900 COST 40)

@@ -46,24 +46,6 @@ OperatingPoint field_oriented(const cfg::MotorParams& m, double omega_m, double 
   return op;
 }
 
-GainDesign parse_gain_design(const std::string& s) {
-  if (s == "zero") return GainDesign::zero;
-  if (s == "pole_placement") return GainDesign::pole_placement;
-  if (s == "stabilised") return GainDesign::stabilised;
-  if (s == "published") return GainDesign::published;
-  throw std::invalid_argument("must be \"zero\", \"pole_placement\", \"stabilised\" or \"published\"");
-}
-
-const char* to_string(GainDesign g) {
-  switch (g) {
-    case GainDesign::zero: return "zero";
-    case GainDesign::pole_placement: return "pole_placement";
-    case GainDesign::stabilised: return "stabilised";
-    case GainDesign::published: return "published";
-  }
-  return "?";
-}
-
 double default_slip_margin(const cfg::MotorParams& m) {
   // The firmware's default (hal/host default_drive_config, firmware/drive_params.h): 1.2 x the
   // slip at its torque limit of 2 x rated torque, at rated flux.
