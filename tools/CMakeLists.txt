@@ -40,3 +40,13 @@ target_link_libraries(afo_commission PUBLIC afo_zoo PRIVATE afo_warnings)
 add_executable(afodrive-commission commission/afodrive_commission.cpp)
 target_link_libraries(afodrive-commission PRIVATE afo_commission CLI11::CLI11 afo_warnings)
 target_compile_definitions(afodrive-commission PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The programs' entry points parse their options (CLI11's templates are most of their compile time)
+# and call the libraries above, which keep the build type's -O3 and do the work: compiled at -O1,
+# each entry point takes about 60 % of the time (docs/performance.md section 8).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set_source_files_properties(hil/afodrive_hil.cpp bench/afodrive_bench.cpp trace/afodrive_trace.cpp
+                              replay/afodrive_replay.cpp sweep/afodrive_sweep.cpp zoo/afodrive_zoo.cpp
+                              commission/afodrive_commission.cpp
+                              PROPERTIES COMPILE_OPTIONS -O1)
+endif()

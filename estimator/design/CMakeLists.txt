@@ -12,3 +12,8 @@ target_link_libraries(afodrive-design PRIVATE afo_design afo_hal_host CLI11::CLI
 target_compile_definitions(afodrive-design PRIVATE
   AFO_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_design.py"
   AFO_MAP_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot_stability_map.py")
+# main.cpp parses the options (CLI11) and calls the analyses, which keep -O3: compiled at -O1 it
+# takes about 60 % of the time (docs/performance.md section 8).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  set_source_files_properties(src/main.cpp PROPERTIES COMPILE_OPTIONS -O1)
+endif()
