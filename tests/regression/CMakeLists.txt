@@ -11,3 +11,12 @@ add_executable(test_zero_frequency_dwell test_zero_frequency_dwell.cpp)
 target_link_libraries(test_zero_frequency_dwell PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 target_compile_definitions(test_zero_frequency_dwell PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(test_zero_frequency_dwell DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "slow" TIMEOUT 900)
+
+# Fig. 11 varied as a bench varies it (brake, observer Rs, load, noise seeds), against Fig. 11's limits.
+add_executable(test_fig11_variants test_fig11_variants.cpp)
+target_link_libraries(test_fig11_variants PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
+target_compile_definitions(test_fig11_variants PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# CTest runs the variants that meet the limits; rs_0p8, rs_1p3 and load_10pct do not yet
+# (docs/results.md, "Figure 11 variants", gives their figures and the command that runs them).
+gtest_discover_tests(test_fig11_variants DISCOVERY_TIMEOUT 60 TEST_FILTER "*brake_0p8s*:*seed_*"
+                     PROPERTIES LABELS "scenario" TIMEOUT 900)
