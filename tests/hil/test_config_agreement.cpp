@@ -183,6 +183,14 @@ TEST(ConfigAgreement, EmittedConfigIsWhatTheFirmwareRuns) {
   scrambled.protection = afo::fw::ProtectionConfig{};
   afo::host::apply_drive_config_file(emitted, scrambled);
   expect_same(scrambled, defaults.drive, "emitted file vs defaults");
+  // The committed example of docs/file-formats.md is that file: regenerate it with the command in
+  // designs/product_250w.toml when the configuration changes.
+  DriveConfig committed = defaults.drive;
+  committed.control = afo::fw::ControlDesign{};
+  committed.estimator = afo::fw::EstimatorDesign{};
+  committed.protection = afo::fw::ProtectionConfig{};
+  afo::host::apply_drive_config_file(afo::test::source_path("designs/product_250w_config.toml"), committed);
+  expect_same(committed, defaults.drive, "designs/product_250w_config.toml vs defaults");
   // And through a scenario, where the scenario's own tables still win.
   const std::string sc = afo::test::write_scenario("names_drive_config", "sensorless", 1.0,
                                                    "[control]\nspeed_bandwidth = 25.0\n");
