@@ -107,12 +107,15 @@ inline DriveConfig default_drive_config(const MotorConfig& motor, const BoardCon
   ctl.deadtime_current_band = 0.005f * m.max_current / 2.5f;
   ctl.deadtime_compensation = board.dead_time > 0.0f || board.device_drop > 0.0f;
   ctl.encoder_bandwidth = 300.0f;
-  // Field weakening is designed at the rated point (docs/equations.md 8.3): the feed-forward
-  // flux then holds the voltage at rated torque, and the slow trim loop only corrects parameter
-  // error. Designed at half the rated torque, the trim had to take 6..17 % of the flux off at
-  // 1.5 x rated speed and rated power, and the zoo's field-weakening runs of the 18.5 and 75 kW
-  // motors were still 14..20 rad/s short 1 s after the ramp.
-  ctl.fw_design_torque = m.rated_torque;
+  // Field weakening is designed at the torque limit (docs/equations.md 8.3): the feed-forward
+  // flux leaves the voltage for the largest torque the speed loop may ask at every speed, and the
+  // slow trim loop only corrects parameter error. Designed at the rated torque, a demand above it
+  // at high speed ran out of voltage before the trim could follow: on krause_2p2kw the end of the
+  // ramp to 1.5 x rated speed at rated power let the trim raise the flux, the next torque demand
+  // saturated the voltage, the current loop lost the torque current and the speed fell 58 rad/s
+  // (the zoo, docs/results.md). Designed at half the rated torque, the trim had to take 6..17 % of
+  // the flux off at 1.5 x rated speed and rated power.
+  ctl.fw_design_torque = ctl.torque_limit;
   // Current-sensor gain mismatch learnt from i_a + i_b + i_c = 0 (control/current_balance.h):
   // 0.5 s, slow against the current loop and the estimator, a few electrical periods at 1 Hz.
   ctl.current_balance_time = 0.5f;
