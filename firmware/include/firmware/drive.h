@@ -52,12 +52,18 @@ struct DriveState {
   int16_t speed_divider;         // slow-task slot of this ISR, 0 .. speed_decimation - 1 (SlowTask)
   // control
   T theta_e;                     // field angle at this sample [rad]
+  // Sensorless: e^{j theta_e} for the next sample, the present one rotated by that period's
+  // angle step (control_step); the slot kSlowTaskBalance forms it from theta_e again.
+  num::Complex<T> unit_next;
   T theta_slip;                  // sensored: slip angle added to the rotor angle [rad]
   T omega_r;                     // speed used by the control [pu electrical]
   T omega_r_speed_loop;          // omega_r low-passed for the speed PI [pu electrical]
   T omega_e;                     // stator frequency [pu]
   T omega_s;                     // slip [pu]
   T torque_ref;                  // [pu]
+  // Sensorless: regenerating in the zero-frequency guard's band (the Rs law freezes), decided with
+  // the torque reference in the speed task's slot and held between its slots.
+  bool rs_band;
   T flux_ref;                    // [pu]
   num::Complex<T> i_ref;         // [pu, dq]
   // i_ref through the current loop's designed response (a first-order lag of 1 / alpha_c +
@@ -116,8 +122,8 @@ struct DriveState {
   identify::IdentifyState identify;  // the identification run and its result record (firmware/identify/)
   DriveState()
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
-        theta_e(T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_r_speed_loop(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
-        torque_ref(T(0.0f)), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag_sq(T(0.0f)), iq_current_max(T(0.0f)),
+        theta_e(T(0.0f)), unit_next(T(1.0f), T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_r_speed_loop(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),
+        torque_ref(T(0.0f)), rs_band(false), flux_ref(T(0.0f)), vdc(T(0.0f)), v_mag_sq(T(0.0f)), iq_current_max(T(0.0f)),
         iq_current_max_id(T(0.0f)), iq_current_max_valid(false), id_ref_flux(T(0.0f)), iq_motoring(T(0.0f)),
         iq_generating(T(0.0f)), speed_ref(T(0.0f)), clipped(false),
         stall_last_speed(T(0.0f)), stall_accel(T(0.0f)), stall_count(0), current_sum_count(0), fault_channel(-1),
@@ -170,12 +176,14 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.voltage_limit = ctl::VoltageLimitState<T>();
   est::observer_reset(p.observer, s.observer, p.rs_initial);
   s.theta_e = T(0.0f);
+  s.unit_next = num::Complex<T>(T(1.0f), T(0.0f));
   s.theta_slip = T(0.0f);
   s.omega_r = T(0.0f);
   s.omega_r_speed_loop = T(0.0f);
   s.omega_e = T(0.0f);
   s.omega_s = T(0.0f);
   s.torque_ref = T(0.0f);
+  s.rs_band = false;
   s.i_ref = num::Complex<T>();
   s.i_ref_delivered = num::Complex<T>();
   s.v_dq = num::Complex<T>();
@@ -227,9 +235,9 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // 6 noise seeds of Fig. 11 to its mirror solution, the same terminal behaviour with Rs a few per
   // cent low and the rotor turning; none with this rule.)
   oin.adapt_speed = !magnetising || p.mode != kModeSensorless;
-  // Regenerating near zero stator frequency the Rs law freezes (control/zero_frequency_guard.h).
-  oin.adapt_rs = cmd.rs_adaptation && !magnetising &&
-                 !(p.mode == kModeSensorless && ctl::zero_frequency_band(p.zero_frequency, s.torque_ref, s.omega_r));
+  // Regenerating near zero stator frequency the Rs law freezes (control/zero_frequency_guard.h;
+  // s.rs_band is formed in the speed task's slot, with the torque reference it depends on).
+  oin.adapt_rs = cmd.rs_adaptation && !magnetising && !(p.mode == kModeSensorless && s.rs_band);
   est::observer_step_with(laws, p.observer, s.observer, oin);
   if (protection::estimator_check(s)) return false;
   if (protection::rs_clamp_check(p, s, oin.adapt_rs)) return false;
@@ -246,7 +254,12 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // its proportional gain would pass the estimate's ISR-rate noise straight into the torque.
   s.omega_r_speed_loop = s.omega_r_speed_loop + p.speed_feedback_filter * (s.omega_r - s.omega_r_speed_loop);
 
-  const num::Complex<T> unit = num::unit_vector(s.theta_e);
+  // e^{j theta_e}: sensorless, the last ISR's rotation of its own unit vector by the angle step
+  // (below), formed from theta_e by sin/cos once per slow-task period so that the rounding of the
+  // rotations (a few 1e-8 per step) cannot accumulate; sensored, from the encoder's angle.
+  const num::Complex<T> unit = p.mode == kModeSensorless && !slow_task_runs(p, slot, kSlowTaskBalance)
+                                   ? s.unit_next
+                                   : num::unit_vector(s.theta_e);
   s.i_dq = ctl::park(s.i_ab, unit);
   ctl::rotor_flux_update(p.flux_model, s.flux_model, s.i_dq.re);
   const T lam = num::max_of(s.flux_model.lam_r, p.flux_model.min_flux);
@@ -288,32 +301,39 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // (|v| below 0.999 v_max compared as its square: no root in the ISR).
   // (At low back-EMF a loop at its limit is what an open phase itself causes.) The open-phase
   // and the stall rule (protection/) do not count such periods.
-  const bool loop_limited = (s.clipped || !(s.v_mag_sq < v_max * v_max * T(0.998001f))) &&
+  // Formed only in the slots of the rules that read it (stall and open phase).
+  const bool open_phase_slot = slow_task_runs(p, slot, kSlowTaskOpenPhase);
+  const bool speed_slot = slow_task_runs(p, slot, kSlowTaskSpeed);
+  const bool loop_limited = (speed_slot || open_phase_slot) && (s.clipped || !(s.v_mag_sq < v_max * v_max * T(0.998001f))) &&
                             !(num::abs(s.omega_e) * lam < T(0.5f) * v_max);
-  // Positive i_q motors at positive stator frequency.
-  const bool forward = !(s.omega_e < zero);
-  const T iq_hi = forward ? iq_motoring : iq_generating;
-  const T iq_lo = -(forward ? iq_generating : iq_motoring);
   T iq_ref = zero;
   if (p.mode == kModeCurrent) {
     id_ref = T(cmd.id_ref / p.base.current);
     iq_ref = T(cmd.iq_ref / p.base.current);
   } else if (!magnetising) {
-    if (slow_task_runs(p, slot, kSlowTaskSpeed)) {
+    // The speed loop at the slow-task rate (docs/equations.md 8.9): the speed PI, its torque
+    // reference and the torque current i_q* = T* / (k_t lam) within the limits, held between
+    // its slots (between them the flux moves by less than 1e-3 of itself, with T_r).
+    iq_ref = s.i_ref.im;
+    if (speed_slot) {
+      // Positive i_q motors at positive stator frequency.
+      const bool forward = !(s.omega_e < zero);
+      const T iq_hi = forward ? iq_motoring : iq_generating;
+      const T iq_lo = -(forward ? iq_generating : iq_motoring);
       s.speed_ref = T(cmd.speed_ref / p.base.mech_speed);
       const T k_t = p.torque_per_current_flux * lam;
       const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
       const T t_hi = num::min_of(p.torque_limit, k_t * iq_hi);
       s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r_speed_loop, t_lo, t_hi);
       if (protection::stall_check(p, s, num::min_of(p.torque_limit, k_t * iq_current_max), loop_limited)) return false;
+      iq_ref = num::clamp(num::div(s.torque_ref, k_t), iq_lo, iq_hi);
+      s.rs_band = ctl::zero_frequency_band(p.zero_frequency, s.torque_ref, s.omega_r);
     }
-    iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
-    iq_ref = num::clamp(iq_ref, iq_lo, iq_hi);
   }
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
 
   // The open-phase rule counts 3 ms of samples: a slow task, its counts and filter for N h.
-  if (slow_task_runs(p, slot, kSlowTaskOpenPhase) && protection::open_phase_check(p, s, unit, loop_limited)) return false;
+  if (open_phase_slot && protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
   // Indirect field orientation: slip from the torque current and the model flux.
   s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);
@@ -328,7 +348,13 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // |advance| stays below 0.1 rad on the paper's motor at 10 kHz (overspeed limit plus slip);
   // the clamp keeps it inside unit_vector_small's range for any motor and PWM frequency.
   const T advance = num::clamp(T(1.5f) * s.omega_e * p.speed_to_angle, T(-0.2f), T(0.2f));
-  const num::Complex<T> unit_v = unit * num::unit_vector_small(advance);
+  // e^{j advance} = e^{j 3 d/2} with d = advance / 1.5, the angle step, from one small-angle
+  // series: e^{j d/2}, its square e^{j d}, their product. (Only |omega_e| beyond the clamp, far
+  // past the overspeed trip, makes d differ from the step of theta_e until the next sin/cos.)
+  const num::Complex<T> half_step = num::unit_vector_small(advance * T(0.333333333f));
+  const num::Complex<T> step = half_step * half_step;
+  const num::Complex<T> unit_v = unit * (step * half_step);
+  s.unit_next = unit * step;
   const ctl::ModulatorOutput<T> mod =
       ctl::modulate(p.modulator, ctl::inverse_park(s.v_dq, unit_v), ctl::inverse_park(s.i_ref, unit_v), s.vdc);
   for (int k = 0; k < 3; ++k) s.duty[k] = mod.duty[k];

@@ -25,7 +25,11 @@ struct DriveParams;
 
 namespace protection {
 
-inline bool at_rail(int32_t code, uint16_t adc_max) { return code == 0 || code >= static_cast<int32_t>(adc_max); }
+// code == 0 or code >= adc_max in one unsigned compare: code - 1 wraps to the largest value for 0.
+// (The codes are 0 .. 65535 and adc_max >= 1.)
+inline bool at_rail(int32_t code, uint16_t adc_max) {
+  return static_cast<uint32_t>(code) - 1u >= static_cast<uint32_t>(adc_max) - 1u;
+}
 
 // Consecutive samples with the same raw code per channel (for the stuck-channel rule).
 template <typename T>
