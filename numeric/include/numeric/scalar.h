@@ -69,8 +69,9 @@ struct ScalarOps<float> {
   static float times_int(float step, int32_t n) { return step * static_cast<float>(n); }
   static float div(float num, float den) { return num / den; }
   // Non-finite check without <cmath> classification (not available in C++03 on every target):
-  // NaN fails x == x, and +-inf fails (x - x) == 0. Valid because no fast-math is used.
-  static bool is_finite(float x) { return x == x && (x - x) == 0.0f; }
+  // x - x is 0 for a finite x and NaN for a NaN or an infinity (inf - inf), and NaN == 0 is false:
+  // one compare. Valid because no fast-math is used.
+  static bool is_finite(float x) { return (x - x) == 0.0f; }
   // x - 2 pi round(x / 2 pi) for any x, in a fixed number of operations (wrap_pi below): within
   // 2e-4 rad of [-pi, pi] for |x| < 1e6 rad (two-part 2 pi: 6.25 has 5 significant bits, so
   // k * 6.25 is exact for the k < 2^19 of that range). A NaN, an infinity or |x| >= 1e6 rad (no
@@ -158,6 +159,8 @@ template <typename T>
 inline T wrap_pi(T angle) {
   const T pi = T(3.14159265358979f);
   const T two_pi = T(6.28318530717959f);
+  // Inside the range nothing changes: two compares on the common path.
+  if (angle < pi && !(angle < -pi)) return angle;
   if (!(angle < pi)) angle = angle - two_pi;
   else if (angle < -pi) angle = angle + two_pi;
   if (angle < pi && !(angle < -pi)) return angle;
