@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 
+#include "numeric/convert.h"
 #include "numeric/fixed.h"
 #include "numeric/scalar.h"
 #include "numeric/complex.h"
@@ -167,6 +168,31 @@ TEST(FixedArithmetic, QConversion) {
   EXPECT_EQ(q_convert<29>(F(3.0f)).raw(), 3 << 29);
   EXPECT_EQ(q_convert<29>(F(5.0f)).raw(), kMax);  // range of Q29 is [-4, 4)
   EXPECT_EQ(q_convert<29>(F(-5.0f)).raw(), kMin);
+}
+
+// num::convert to more fraction bits (the estimator group's inputs, Q24 -> Q26): the value
+// saturated to the range, for every raw value near the limits and a sample of the rest.
+template <int To, int From>
+void expect_convert_saturates() {
+  std::vector<int32_t> v = sample_raws(2000, 7);
+  const int32_t edge = static_cast<int32_t>(kMax >> (To - From));
+  for (int32_t d = -3; d <= 3; ++d) {
+    v.push_back(edge + d);
+    v.push_back(-edge - 1 + d);
+  }
+  v.push_back(kMax);
+  v.push_back(kMin);
+  v.push_back(0);
+  for (int32_t r : v) {
+    const int64_t exact = static_cast<int64_t>(r) * (int64_t{1} << (To - From));
+    const int64_t expected = std::min<int64_t>(std::max<int64_t>(exact, kMin), kMax);
+    EXPECT_EQ(afo::num::convert<Fixed<To> >(Fixed<From>::from_raw(r)).raw(), expected) << r;
+  }
+}
+TEST(FixedArithmetic, ConvertToFinerSaturates) {
+  expect_convert_saturates<26, 24>();
+  expect_convert_saturates<27, 24>();
+  expect_convert_saturates<30, 16>();
 }
 
 TEST(FixedComparisons, OrderIsTheOrderOfTheRawValue) {

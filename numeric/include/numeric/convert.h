@@ -31,9 +31,15 @@ template <int To, int From, bool Finer>
 struct Shift;
 template <int To, int From>
 struct Shift<To, From, true> {  // more fraction bits: saturating left shift
+  // The same value as saturating r 2^(To - From) in 64 bits, tested on r itself: two compares and
+  // a shift instead of a 64-bit product and a 64-bit saturation (the estimator's inputs and the
+  // control's reads of its outputs convert about ten values per ISR).
   static int32_t apply(int32_t r) {
-    const int64_t v = static_cast<int64_t>(r) * (static_cast<int64_t>(1) << (To - From));
-    return fixed_detail::saturate64(v);
+    const int32_t hi = static_cast<int32_t>(2147483647 >> (To - From));
+    const int32_t lo = -hi - 1;
+    if (r > hi) return 2147483647;
+    if (r < lo) return -2147483647 - 1;
+    return r * (static_cast<int32_t>(1) << (To - From));  // |r| small enough: no overflow
   }
 };
 template <int To, int From>
