@@ -335,8 +335,10 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // The open-phase rule counts 3 ms of samples: a slow task, its counts and filter for N h.
   if (open_phase_slot && protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
-  // Indirect field orientation: slip from the torque current and the model flux.
-  s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);
+  // Indirect field orientation: slip from the torque current and the model flux; in the speed
+  // modes formed with its torque current, in the speed task's slot, and held with it.
+  if (magnetising) s.omega_s = zero;
+  else if (p.mode == kModeCurrent || speed_slot) s.omega_s = ctl::slip_frequency(p.flux_model, iq_ref, lam);
   s.omega_e = s.omega_r + s.omega_s;
   if (magnetising) s.omega_e = zero;
 
