@@ -160,8 +160,24 @@ inline uint32_t divide_64_by_32(uint32_t n1, uint32_t n0, uint32_t d) {
   }
   return (q1 << 16) | q0;
 }
+// Bits n .. n + 31 of the 64-bit product a b: (a b) >> n, wrapped to 32 bits (operator*).
+// On the Cortex-M4 one SMULL and two shifts. GCC, given many products of the same operands (the
+// observer's complex products), shares their sign extensions and then multiplies the 64-bit
+// values (UMULL and two MLA, with the extensions spilled to the stack) instead of SMULL; the
+// instruction itself keeps the 32 x 32 -> 64 form. The same bits as the portable expression
+// (tests/numeric: the host build uses it, and the PIL replay is bit-identical).
+template <int n>
+inline int32_t mul_shift(int32_t a, int32_t b) {
+#if defined(__GNUC__) && defined(__ARM_ARCH_7EM__)
+  int32_t lo, hi;
+  __asm__("smull %0, %1, %2, %3" : "=&r"(lo), "=&r"(hi) : "r"(a), "r"(b));
+  return wrap((static_cast<uint32_t>(lo) >> n) | (static_cast<uint32_t>(hi) << (32 - n)));
+#else
+  return wrap64((static_cast<int64_t>(a) * b) >> n);
+#endif
+}
 // Q30 helpers for the function kernels.
-inline int32_t mul_q30(int32_t a, int32_t b) { return wrap64((static_cast<int64_t>(a) * b) >> 30); }
+inline int32_t mul_q30(int32_t a, int32_t b) { return mul_shift<30>(a, b); }
 // sin(pi/2 u) for u in [0, 1] (Q30), result in Q30. Odd minimax polynomial, |error| < 1.4e-11.
 inline int32_t sin_quarter_q30(int32_t u) {
   const int32_t z = mul_q30(u, u);
@@ -241,9 +257,7 @@ class Fixed {
   Fixed operator-(Fixed b) const {
     return from_raw(fixed_detail::wrap(static_cast<uint32_t>(raw_) - static_cast<uint32_t>(b.raw_)));
   }
-  Fixed operator*(Fixed b) const {
-    return from_raw(fixed_detail::wrap64((static_cast<int64_t>(raw_) * b.raw_) >> Q));
-  }
+  Fixed operator*(Fixed b) const { return from_raw(fixed_detail::mul_shift<Q>(raw_, b.raw_)); }
   Fixed operator/(Fixed b) const {
     if (b.raw_ == 0) return raw_ < 0 ? min() : max();
     const bool negative = (raw_ < 0) != (b.raw_ < 0);
