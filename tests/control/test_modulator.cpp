@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
 
 #include "control/modulator.h"
 
@@ -92,6 +95,24 @@ INSTANTIATE_TEST_SUITE_P(Table, DeadTimeLoss,
 // The loss vector far from the zero crossings: with the current on phase a the legs lose
 // (L, -L, -L), the vector (4/3) L on alpha; at 30 degrees phase b carries no current, (L, 0, -L)
 // gives 2L/sqrt(3) at 30 degrees. The loss opposes the current.
+// f(i) = clamp(i / i_band, -1, 1), and NaN for a NaN: the float build's division-only form gives
+// exactly these values (bit for bit) for every finite current: across and around the band, at its
+// edges, +-0, the smallest and the largest magnitudes. (+-inf gives NaN, documented there.)
+TEST(DeadTimeShape, IsTheClampedQuotientBitForBit) {
+  const ModulatorParams<float> p = params(true);
+  const float big = std::numeric_limits<float>::max();
+  std::vector<float> currents = {0.0f, -0.0f, p.current_band, -p.current_band, std::nextafter(p.current_band, 1.0f),
+                                 std::nextafter(p.current_band, 0.0f), -std::nextafter(p.current_band, 1.0f),
+                                 big, -big, std::numeric_limits<float>::denorm_min(), 1e30f, -1e30f};
+  for (int k = -3000; k <= 3000; ++k) currents.push_back(static_cast<float>(k) * 1.3e-5f);
+  for (float i : currents) {
+    const float expected = i > p.current_band ? 1.0f : (i < -p.current_band ? -1.0f : i / p.current_band);
+    const float got = afo::ctl::dead_time_shape(p, i);
+    EXPECT_EQ(std::memcmp(&got, &expected, sizeof(float)), 0) << i << ": " << got << " against " << expected;
+  }
+  EXPECT_TRUE(std::isnan(afo::ctl::dead_time_shape(p, std::nanf(""))));
+}
+
 TEST(DeadTimeLossVector, SixStepValues) {
   const ModulatorParams<float> p = params(true);
   const Complex<float> on_a = afo::ctl::dead_time_loss_vector(p, kVdc, Complex<float>(1.0f, 0.0f));

@@ -48,6 +48,14 @@ inline T dead_time_shape(const ModulatorParams<T>& p, T current) {
   if (current < -p.current_band) return T(-1.0f);
   return num::div(current, p.current_band);
 }
+// In float the same values as i / max(|i|, i_band) for every finite i: outside the band i / |i| is
+// exactly +-1 (a NaN stays NaN; an infinite current, which the drive never forms, gives NaN instead
+// of +-1). On the FPv4 a division is one instruction and each compare three (VCMP, VMRS, a
+// branch): one compare instead of two, for the six shapes of every ISR.
+template <>
+inline float dead_time_shape<float>(const ModulatorParams<float>& p, float current) {
+  return current / num::max_of(num::abs(current), p.current_band);
+}
 
 // The loss amplitude V_dc t_d / T + v_0 [pu], common to the three legs.
 template <typename T>
