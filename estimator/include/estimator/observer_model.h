@@ -75,6 +75,28 @@ ObserverModel<T> make_observer_model(const MotorModelParams<T>& p, T h) {
   return m;
 }
 
+// The model between two models a and b of the same machine at different magnetising inductances
+// (main-flux saturation, docs/equations.md 8.11): every coefficient that depends on the
+// inductances moved the fraction f (in [0, 1]) of the way from a to b; the step, the nominal Rs
+// and the speed scale are those of a.
+template <typename T>
+inline void interpolate_model(const ObserverModel<T>& a, const ObserverModel<T>& b, T f, ObserverModel<T>& out) {
+  out.step = a.step;
+  out.rs_nominal = a.rs_nominal;
+  out.speed_to_step = a.speed_to_step;
+  out.rs_to_gamma = a.rs_to_gamma + f * (b.rs_to_gamma - a.rs_to_gamma);
+  out.r_r = a.r_r + f * (b.r_r - a.r_r);
+  out.a2 = a.a2 + f * (b.a2 - a.a2);
+  out.n = a.n + f * (b.n - a.n);
+  out.inv_n = a.inv_n + f * (b.inv_n - a.inv_n);
+  out.a4 = a.a4 + f * (b.a4 - a.a4);
+  out.a5 = a.a5 + f * (b.a5 - a.a5);
+  out.b = a.b + f * (b.b - a.b);
+  out.tr_over_h = a.tr_over_h + f * (b.tr_over_h - a.tr_over_h);
+  out.tr_over_h_128 = a.tr_over_h_128 + f * (b.tr_over_h_128 - a.tr_over_h_128);
+  out.inv_sigma_tr = a.inv_sigma_tr + f * (b.inv_sigma_tr - a.inv_sigma_tr);
+}
+
 }  // namespace est
 }  // namespace afo
 

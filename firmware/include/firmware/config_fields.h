@@ -42,6 +42,16 @@ const float kLarge = 1.0e30f;
 inline ConfigField positive(const char* t, const char* k, const char* u) { return make(t, k, u, 0.0f, kLarge, true); }
 inline ConfigField non_negative(const char* t, const char* k, const char* u) { return make(t, k, u, 0.0f, kLarge, false); }
 inline ConfigField range(const char* t, const char* k, const char* u, float lo, float hi) { return make(t, k, u, lo, hi, false); }
+// The saturation table's keys: motor.saturation_flux_1 .. _12 name saturation_flux[0 .. 11] (the
+// "_N" suffix is the 1-based index, which the C2000 header writer turns back into [N - 1]).
+const char* const kSaturationFluxKeys[ctl::kMagnetisingCurvePoints] = {
+    "saturation_flux_1", "saturation_flux_2", "saturation_flux_3",  "saturation_flux_4",
+    "saturation_flux_5", "saturation_flux_6", "saturation_flux_7",  "saturation_flux_8",
+    "saturation_flux_9", "saturation_flux_10", "saturation_flux_11", "saturation_flux_12"};
+const char* const kSaturationCurrentKeys[ctl::kMagnetisingCurvePoints] = {
+    "saturation_current_1", "saturation_current_2", "saturation_current_3",  "saturation_current_4",
+    "saturation_current_5", "saturation_current_6", "saturation_current_7",  "saturation_current_8",
+    "saturation_current_9", "saturation_current_10", "saturation_current_11", "saturation_current_12"};
 }  // namespace config_field_detail
 
 // v(field, value&) once per field, in this order; value is float, int16_t, uint16_t or bool.
@@ -66,6 +76,11 @@ inline void visit_config_fields(V& v, DriveConfig& c) {
   v(positive("motor", "rated_flux", "Wb"), m.rated_flux);
   v(positive("motor", "max_current", "A"), m.max_current);
   v(positive("motor", "max_speed", "rad/s mech"), m.max_speed);
+  v(range("motor", "saturation_points", "count", 0.0f, static_cast<float>(ctl::kMagnetisingCurvePoints)), m.saturation_points);
+  for (int16_t k = 0; k < ctl::kMagnetisingCurvePoints; ++k) {
+    v(non_negative("motor", config_field_detail::kSaturationFluxKeys[k], "Wb"), m.saturation_flux[k]);
+    v(non_negative("motor", config_field_detail::kSaturationCurrentKeys[k], "A"), m.saturation_current[k]);
+  }
 
   BoardConfig& b = c.board;
   v(range("board", "pwm_frequency", "Hz", 1.0e3f, 50.0e3f), b.pwm_frequency);

@@ -22,6 +22,7 @@
 #include "firmware/faults.h"
 #include "firmware/identify/identify_state.h"
 #include "firmware/protection.h"
+#include "firmware/saturation_schedule.h"
 #include "firmware/state_id.h"
 #include "hal/hal_types.h"
 
@@ -84,6 +85,7 @@ struct DriveState {
   ctl::CurrentControllerState<T> current;
   ctl::SpeedControllerState<T> speed;
   ctl::RotorFluxModelState<T> flux_model;
+  SaturationState<T> saturation;  // the Lm-dependent coefficients at the flux (saturating motors)
   ctl::FluxReferenceState<T> flux_ref_state;
   ctl::ZeroFrequencyState<T> zero_frequency;
   ctl::VoltageLimitState<T> voltage_limit;
@@ -169,6 +171,7 @@ inline void reset_control(const DriveParams<T>& p, DriveState<T>& s) {
   s.zero_frequency = ctl::ZeroFrequencyState<T>();
   s.voltage_limit = ctl::VoltageLimitState<T>();
   est::observer_reset(p.observer, s.observer, p.rs_initial);
+  saturation_reset(p, s.saturation);
   s.theta_e = T(0.0f);
   s.theta_slip = T(0.0f);
   s.omega_r = T(0.0f);
@@ -230,7 +233,9 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   // Regenerating near zero stator frequency the Rs law freezes (control/zero_frequency_guard.h).
   oin.adapt_rs = cmd.rs_adaptation && !magnetising &&
                  !(p.mode == kModeSensorless && ctl::zero_frequency_band(p.zero_frequency, s.torque_ref, s.omega_r));
-  est::observer_step_with(laws, p.observer, s.observer, oin);
+  // A saturating motor: the observer's model at the present flux (saturation_schedule.h).
+  const bool saturating = p.magnetising.points > 0;
+  est::observer_step_with(laws, saturating ? s.saturation.observer : p.observer, s.observer, oin);
   if (protection::estimator_check(s)) return false;
   if (protection::rs_clamp_check(p, s, oin.adapt_rs)) return false;
   if (p.mode == kModeSensorless) {
@@ -248,8 +253,14 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
 
   const num::Complex<T> unit = num::unit_vector(s.theta_e);
   s.i_dq = ctl::park(s.i_ab, unit);
-  ctl::rotor_flux_update(p.flux_model, s.flux_model, s.i_dq.re);
+  const ctl::RotorFluxModelParams<T>& flux_model = saturating ? s.saturation.flux_model : p.flux_model;
+  ctl::rotor_flux_update(flux_model, s.flux_model, s.i_dq.re);
   const T lam = num::max_of(s.flux_model.lam_r, p.flux_model.min_flux);
+  if (saturating && slow_task_runs(p, slot, kSlowTaskSaturation)) {
+    saturation_update(p, s.saturation, lam);
+    s.observer.gain_plan_valid = false;  // the gain plan belongs to the model
+  }
+  const T torque_per_current_flux = saturating ? s.saturation.torque_per_current_flux : p.torque_per_current_flux;
 
   // References. Above base speed the flux and the torque current are bounded by the voltage
   // the inverter can give (control/voltage_limit.h). The flux reference and the limits are slow
@@ -268,7 +279,8 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
     if (p.mode == kModeSensorless && !magnetising)
       s.flux_ref = num::min_of(s.flux_ref, p.flux_ref.rated_flux * ctl::zero_frequency_flux(p.zero_frequency, s.zero_frequency,
                                                                                              s.torque_ref, s.omega_r));
-    const T id_flux = num::min_of(num::div(s.flux_ref, p.flux_model.lm_pu), p.max_current);
+    // The d current of the flux reference, from the saturation curve if the motor has one.
+    const T id_flux = num::min_of(ctl::magnetising_current(p.magnetising, p.flux_model.lm_pu, s.flux_ref), p.max_current);
     // The torque current the current limit leaves, sqrt(I_max^2 - i_d*^2): i_d* changes only with
     // the flux reference (field weakening), so the root is cached with the i_d* it belongs to.
     if (!s.iq_current_max_valid || !(s.iq_current_max_id == id_flux)) {
@@ -301,13 +313,13 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   } else if (!magnetising) {
     if (slow_task_runs(p, slot, kSlowTaskSpeed)) {
       s.speed_ref = T(cmd.speed_ref / p.base.mech_speed);
-      const T k_t = p.torque_per_current_flux * lam;
+      const T k_t = torque_per_current_flux * lam;
       const T t_lo = num::max_of(-p.torque_limit, k_t * iq_lo);
       const T t_hi = num::min_of(p.torque_limit, k_t * iq_hi);
       s.torque_ref = ctl::speed_control(p.speed, s.speed, s.speed_ref, s.omega_r_speed_loop, t_lo, t_hi);
       if (protection::stall_check(p, s, num::min_of(p.torque_limit, k_t * iq_current_max), loop_limited)) return false;
     }
-    iq_ref = num::div(s.torque_ref, p.torque_per_current_flux * lam);
+    iq_ref = num::div(s.torque_ref, torque_per_current_flux * lam);
     iq_ref = num::clamp(iq_ref, iq_lo, iq_hi);
   }
   s.i_ref = num::Complex<T>(id_ref, iq_ref);
@@ -316,7 +328,7 @@ inline bool control_step(const Laws& laws, const DriveParams<T>& p, DriveState<T
   if (slow_task_runs(p, slot, kSlowTaskOpenPhase) && protection::open_phase_check(p, s, unit, loop_limited)) return false;
 
   // Indirect field orientation: slip from the torque current and the model flux.
-  s.omega_s = magnetising ? zero : ctl::slip_frequency(p.flux_model, iq_ref, lam);
+  s.omega_s = magnetising ? zero : ctl::slip_frequency(flux_model, iq_ref, lam);
   s.omega_e = s.omega_r + s.omega_s;
   if (magnetising) s.omega_e = zero;
 

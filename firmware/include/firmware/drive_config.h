@@ -9,6 +9,8 @@
 // format, the file readers and writers and the docs test iterate (a test fails when one is missing).
 #include <stdint.h>
 
+#include "control/magnetising_curve.h"
+
 namespace afo {
 namespace fw {
 
@@ -29,6 +31,13 @@ struct MotorConfig {
   float rated_flux;          // [Wb peak]
   float max_current;         // [A peak]
   float max_speed;           // [rad/s mech]
+  // Main-flux saturation (docs/equations.md 8.11): the magnetising current saturation_current[k]
+  // [A peak] at the rotor flux saturation_flux[k] [Wb peak], k < saturation_points, both
+  // increasing (the motor file's curve resampled by the host, hal/host drive_config_io.cpp). 0
+  // points: a linear machine with lm, the unused entries 0.
+  int16_t saturation_points;
+  float saturation_flux[ctl::kMagnetisingCurvePoints];
+  float saturation_current[ctl::kMagnetisingCurvePoints];
 };
 
 struct BoardConfig {

@@ -8,6 +8,7 @@
 #include "control/current_controller.h"
 #include "control/encoder_speed.h"
 #include "control/flux_reference.h"
+#include "control/magnetising_curve.h"
 #include "control/zero_frequency_guard.h"
 #include "control/modulator.h"
 #include "control/rotor_flux_model.h"
@@ -29,12 +30,25 @@ enum SlowTask {
   kSlowTaskLimits = 1,     // flux reference with field weakening, voltage and current limits of i_q
   kSlowTaskBalance = 2,    // current-sensor gain mismatch
   kSlowTaskOpenPhase = 3,  // the open-phase rule (protection/open_phase.h)
-  kSlowTaskCount = 4
+  kSlowTaskSaturation = 4, // the Lm-dependent coefficients at the present flux (firmware/saturation_schedule.h)
+  kSlowTaskCount = 5
 };
 // The slot of each task in a period of four ISRs; with N below four, slot mod N. (The observer's Rs
 // law stays at the full rate: subsampled, with its gain for the period, its estimate's noise doubled
-// at N = 4, and the low-speed speed estimate with it.)
-const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 3};
+// at N = 4, and the low-speed speed estimate with it.) The saturation schedule shares the current
+// balance's slot, the lightest (it runs only on a motor with a saturation table).
+const int16_t kSlowTaskSlot[kSlowTaskCount] = {0, 1, 2, 3, 2};
+
+// The coefficients that depend on the magnetising inductance, at knot k of the saturation table
+// with the static inductance Lm_k = lam_k / i_k there (docs/equations.md 8.11); the drive
+// interpolates them in the flux between knots (firmware/saturation_schedule.h).
+template <typename T>
+struct SaturationKnot {
+  T flux_model_decay;          // 1 - exp(-h / T_r,k), T_r,k = (Lm_k + L_lr) / R_r
+  T slip_gain;                 // (Lm_k / T_r,k) I_b / (psi_b omega_b)
+  T torque_per_current_flux;   // Lm_k / (Lm_k + L_lr)
+  est::ObserverModel<typename EstimatorScalar<T>::type> observer;
+};
 
 template <typename T>
 struct DriveParams {
@@ -54,6 +68,9 @@ struct DriveParams {
   ctl::CurrentControllerParams<T> current;
   ctl::SpeedControllerParams<T> speed;
   ctl::RotorFluxModelParams<T> flux_model;
+  // Main-flux saturation: the curve (points 0 = linear, lm) and the coefficients at its knots.
+  ctl::MagnetisingCurveParams<T> magnetising;
+  SaturationKnot<T> saturation_knot[ctl::kMagnetisingCurvePoints];
   ctl::FluxReferenceParams<T> flux_ref;
   ctl::ZeroFrequencyParams<T> zero_frequency;
   ctl::VoltageLimitParams<T> voltage_limit;
@@ -111,6 +128,58 @@ inline float steady_voltage(const MotorConfig& m, float lam, float te, float ome
   return sqrtf(v_d * v_d + v_q * v_q);
 }
 }  // namespace detail
+
+// The estimator's motor model in the estimator group's scalar.
+template <typename TE>
+inline est::ObserverModel<TE> convert_observer_model(const est::ObserverModel<float>& om) {
+  est::ObserverModel<TE> o;
+  o.step = TE(om.step);
+  o.rs_to_gamma = TE(om.rs_to_gamma);
+  o.rs_nominal = TE(om.rs_nominal);
+  o.r_r = TE(om.r_r);
+  o.a2 = TE(om.a2);
+  o.n = TE(om.n);
+  o.a4 = TE(om.a4);
+  o.a5 = TE(om.a5);
+  o.b = TE(om.b);
+  o.tr_over_h = TE(om.tr_over_h);  // saturates in fixed point; the ISR uses tr_over_h_128
+  o.tr_over_h_128 = TE(om.tr_over_h_128);
+  o.inv_sigma_tr = TE(om.inv_sigma_tr);
+  o.inv_n = TE(om.inv_n);
+  o.speed_to_step = TE(om.speed_to_step);
+  return o;
+}
+
+// The estimator's model of motor m with the inductances lm, ls, lr [H].
+inline est::ObserverModel<float> observer_model_of(const MotorConfig& m, const PerUnitBase& b, float h, float lm,
+                                                   float ls, float lr) {
+  est::MotorModelParams<float> mm;
+  mm.rs = m.rs;
+  mm.rr = m.rr;
+  mm.ls = ls;
+  mm.lr = lr;
+  mm.lm = lm;
+  mm.current_base = b.current;
+  mm.flux_base = b.flux;
+  mm.voltage_base = b.voltage;
+  mm.speed_base = b.speed;
+  return est::make_observer_model(mm, h);
+}
+
+// The knots of m's saturation table that the firmware uses: saturation_points (at most
+// kMagnetisingCurvePoints), cut at the first knot that does not increase in both flux and current.
+inline int16_t usable_saturation_points(const MotorConfig& m) {
+  int16_t n = 0;
+  const int16_t points = m.saturation_points < ctl::kMagnetisingCurvePoints ? m.saturation_points
+                                                                          : static_cast<int16_t>(ctl::kMagnetisingCurvePoints);
+  float lam_prev = 0.0f, i_prev = 0.0f;
+  while (n < points && m.saturation_flux[n] > lam_prev && m.saturation_current[n] > i_prev) {
+    lam_prev = m.saturation_flux[n];
+    i_prev = m.saturation_current[n];
+    ++n;
+  }
+  return n;
+}
 
 // Speed PI for a double pole at -a [rad/s] (docs/equations.md 8.2): kp = 2 a J, ki = a^2 J, in
 // per unit (torque T_b per mechanical speed omega_b / p_p), ki per speed-loop step h_speed.
@@ -186,6 +255,31 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.flux_model.lm_pu = T(m.lm * b.current / b.flux);
   p.flux_model.slip_gain = T(m.lm / t_r * b.current / (b.flux * b.speed));
   p.flux_model.min_flux = T(0.05f * m.rated_flux / b.flux);
+  // Main-flux saturation (docs/equations.md 8.11): the curve in per unit, and at each knot the
+  // coefficients of the static inductance there.
+  p.magnetising = ctl::MagnetisingCurveParams<T>();
+  p.magnetising.points = usable_saturation_points(m);
+  {
+    float lam_prev = 0.0f, i_prev = 0.0f;
+    for (int16_t k = 0; k < p.magnetising.points; ++k) {
+      const float lam = m.saturation_flux[k] / b.flux;
+      const float i_m = m.saturation_current[k] / b.current;
+      p.magnetising.flux[k] = T(lam);
+      p.magnetising.current[k] = T(i_m);
+      p.magnetising.slope[k] = T((i_m - i_prev) / (lam - lam_prev));
+      p.magnetising.inv_span[k] = T(1.0f / (lam - lam_prev));
+      if (k == 0) p.magnetising.lm_first = T(lam / i_m);
+      lam_prev = lam;
+      i_prev = i_m;
+      const float lm_k = m.saturation_flux[k] / m.saturation_current[k];
+      const float t_rk = (lm_k + (m.lr - m.lm)) / m.rr;
+      SaturationKnot<T>& knot = p.saturation_knot[k];
+      knot.flux_model_decay = T(1.0f - expf(-h / t_rk));
+      knot.slip_gain = T(lm_k / t_rk * b.current / (b.flux * b.speed));
+      knot.torque_per_current_flux = T(lm_k / (lm_k + (m.lr - m.lm)));
+      knot.observer = convert_observer_model<TE>(observer_model_of(m, b, h, lm_k, lm_k + (m.ls - m.lm), lm_k + (m.lr - m.lm)));
+    }
+  }
 
   // Field weakening starts where the steady voltage at rated flux and the design torque reaches
   // the usable circle at the nominal DC link (bisection on omega_e, init only).
@@ -256,32 +350,15 @@ DriveParams<T> make_drive_params(const DriveConfig& c) {
   p.encoder.pole_pairs = m.pole_pairs;
 
   // Estimator.
-  est::MotorModelParams<float> mm;
-  mm.rs = m.rs;
-  mm.rr = m.rr;
-  mm.ls = m.ls;
-  mm.lr = m.lr;
-  mm.lm = m.lm;
-  mm.current_base = b.current;
-  mm.flux_base = b.flux;
-  mm.voltage_base = b.voltage;
-  mm.speed_base = b.speed;
-  const est::ObserverModel<float> om = est::make_observer_model(mm, h);
-  est::ObserverModel<TE>& o = p.observer.model;
-  o.step = TE(om.step);
-  o.rs_to_gamma = TE(om.rs_to_gamma);
-  o.rs_nominal = TE(om.rs_nominal);
-  o.r_r = TE(om.r_r);
-  o.a2 = TE(om.a2);
-  o.n = TE(om.n);
-  o.a4 = TE(om.a4);
-  o.a5 = TE(om.a5);
-  o.b = TE(om.b);
-  o.tr_over_h = TE(om.tr_over_h);  // saturates in fixed point; the ISR uses tr_over_h_128
-  o.tr_over_h_128 = TE(om.tr_over_h_128);
-  o.inv_sigma_tr = TE(om.inv_sigma_tr);
-  o.inv_n = TE(om.inv_n);
-  o.speed_to_step = TE(om.speed_to_step);
+  const est::ObserverModel<float> om = observer_model_of(m, b, h, m.lm, m.ls, m.lr);
+  p.observer.model = convert_observer_model<TE>(om);
+  // The knots a linear motor does not use hold its constant coefficients (never read).
+  for (int16_t k = p.magnetising.points; k < ctl::kMagnetisingCurvePoints; ++k) {
+    p.saturation_knot[k].flux_model_decay = p.flux_model.decay;
+    p.saturation_knot[k].slip_gain = p.flux_model.slip_gain;
+    p.saturation_knot[k].torque_per_current_flux = T(m.lm / m.lr);
+    p.saturation_knot[k].observer = p.observer.model;
+  }
   const EstimatorDesign& e = c.estimator;
   p.observer.pole_factor = TE(e.pole_factor);
   const float slip_max = m.rr * c.control.torque_limit / (1.5f * pp * m.rated_flux * m.rated_flux);

@@ -15,6 +15,26 @@ namespace afo::host {
 using afo::cfg::TableView;
 using afo::fw::ConfigField;
 
+namespace {
+// Where the firmware's saturation table samples the motor file's curve, as fractions of the rated
+// flux: from the field-weakening floor (0.2) to 1.2 x rated, densest around rated, where the curve
+// bends most (docs/equations.md 8.11). With 12 knots the piecewise-linear i_m(lam) stays within
+// 0.5 % of the curve on motors/motulator_2p2kw.toml (tests/estimator test_saturation_schedule.cpp).
+constexpr float kSaturationKnots[afo::ctl::kMagnetisingCurvePoints] = {0.2f,  0.4f,   0.55f, 0.67f, 0.76f, 0.83f,
+                                                                      0.89f, 0.945f, 1.0f,  1.06f, 1.13f, 1.2f};
+static_assert(sizeof(kSaturationKnots) / sizeof(kSaturationKnots[0]) == afo::ctl::kMagnetisingCurvePoints,
+              "one knot per table entry");
+}  // namespace
+
+void saturation_table(const afo::cfg::MagnetisingCurve& curve, double rated_flux, afo::fw::MotorConfig& c) {
+  c.saturation_points = afo::ctl::kMagnetisingCurvePoints;
+  for (int k = 0; k < afo::ctl::kMagnetisingCurvePoints; ++k) {
+    const double lam = rated_flux * static_cast<double>(kSaturationKnots[k]);
+    c.saturation_flux[k] = static_cast<float>(lam);
+    c.saturation_current[k] = static_cast<float>(curve.i_m(lam));
+  }
+}
+
 afo::fw::MotorConfig motor_config(const afo::cfg::MotorParams& m) {
   afo::fw::MotorConfig c{};
   c.rs = static_cast<float>(m.rs);
@@ -30,6 +50,7 @@ afo::fw::MotorConfig motor_config(const afo::cfg::MotorParams& m) {
   c.rated_flux = static_cast<float>(m.rated_flux);
   c.max_current = static_cast<float>(m.max_current);
   c.max_speed = static_cast<float>(m.max_speed);
+  if (m.saturation) saturation_table(*m.saturation, m.rated_flux, c);
   return c;
 }
 
@@ -223,6 +244,17 @@ void apply_drive_config_file(const std::string& path, afo::fw::DriveConfig& c) {
 }
 
 namespace {
+// A field's member expression: a key ending in "_N" of an array field names element N - 1
+// (config_fields.h: motor.saturation_flux_1 is saturation_flux[0]).
+std::string member(const std::string& key) {
+  for (const char* array : {"saturation_flux_", "saturation_current_"}) {
+    const std::string prefix = array;
+    if (key.rfind(prefix, 0) == 0)
+      return prefix.substr(0, prefix.size() - 1) + "[" + std::to_string(std::stoi(key.substr(prefix.size())) - 1) + "]";
+  }
+  return key;
+}
+
 // The motor table as C++ assignments.
 struct MotorAssignments {
   std::ostream& out;
@@ -232,12 +264,12 @@ struct MotorAssignments {
     std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(x));
     std::string s = buf;
     if (s.find_first_of(".e") == std::string::npos) s += ".0";
-    out << "  m." << f.key << " = " << s << "f;";
+    out << "  m." << member(f.key) << " = " << s << "f;";
     if (f.unit[0]) out << "  // [" << f.unit << "]";
     out << "\n";
   }
   void operator()(const ConfigField& f, int16_t& x) const {
-    if (std::strcmp(f.table, "motor") == 0) out << "  m." << f.key << " = " << x << ";\n";
+    if (std::strcmp(f.table, "motor") == 0) out << "  m." << member(f.key) << " = " << x << ";\n";
   }
   template <typename X>
   void operator()(const ConfigField& f, X&) const {

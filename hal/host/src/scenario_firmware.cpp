@@ -25,7 +25,7 @@ afo::est::research::ObserverGainDesign gain_design_of(const TableView& t, const 
 }
 
 // [mismatch]: the firmware's belief = motor file value x factor. `lm` scales the magnetising
-// inductance with the leakages unchanged (Ls and Lr move with it); `stator_leakage` and
+// inductance (and a saturation table's static inductances) with the leakages unchanged (Ls and Lr move with it); `stator_leakage` and
 // `rotor_leakage` scale Ls - Lm and Lr - Lm with Lm unchanged.
 void read_mismatch(const TableView& t, afo::fw::MotorConfig& m) {
   auto factor = [&](const char* key) { return t.has(key) ? t.in_range(key, 0.1, 10.0, "x") : 1.0; };
@@ -36,6 +36,8 @@ void read_mismatch(const TableView& t, afo::fw::MotorConfig& m) {
   const float l_ls = (m.ls - m.lm) * static_cast<float>(f_lls);
   const float l_lr = (m.lr - m.lm) * static_cast<float>(f_llr);
   m.lm *= static_cast<float>(f_lm);
+  // A saturation table scales with lm: the belief's magnetising current at each flux is 1 / f_lm x.
+  for (int16_t k = 0; k < m.saturation_points; ++k) m.saturation_current[k] /= static_cast<float>(f_lm);
   m.ls = m.lm + l_ls;
   m.lr = m.lm + l_lr;
   if (!(m.lm < m.ls)) t.fail(t.has("stator_leakage") ? "stator_leakage" : "lm", "makes Lm >= Ls");

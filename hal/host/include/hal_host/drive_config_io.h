@@ -12,8 +12,12 @@
 
 namespace afo::host {
 
-// What the firmware is told about the motor (SI, float).
+// What the firmware is told about the motor (SI, float), with the [saturation] curve, if the file
+// has one, as the firmware's table (saturation_table).
 afo::fw::MotorConfig motor_config(const afo::cfg::MotorParams& m);
+// The curve sampled at the firmware's knots (fractions of the rated flux [Wb peak]) into c's
+// saturation table (docs/equations.md 8.11).
+void saturation_table(const afo::cfg::MagnetisingCurve& curve, double rated_flux, afo::fw::MotorConfig& c);
 // What the firmware is told about the power stage the plant simulates: PWM, ADC full scales, DC
 // link, dead time, encoder, and the host HAL's 100 MHz tick counter and 5000-count period.
 afo::fw::BoardConfig board_config(const afo::plant::PlantConfig& plant);
