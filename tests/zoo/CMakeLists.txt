@@ -2,7 +2,8 @@
 # (the paper's 250 W, a 2.2 kW and the largest, 75 kW) in both variants, and every injected
 # fault of docs/reliability.md moved to three zoo motors (the 2.2, 18.5 and 75 kW) and detected
 # within its documented time; and the saturating 2.2 kW motor's rated reversal without a false
-# trip (ZooSaturating, ideal, about 50 s). CTest runs the 250 W and 2.2 kW cases only: a case of the 18.5 or
+# trip (ZooSaturating, ideal, about 50 s), and its standard set on the firmware's saturation
+# curve (ZooSaturating.StandardSetMeetsTheLimitsOnTheCurve, about 90 s). CTest runs the 250 W and 2.2 kW cases only: a case of the 18.5 or
 # 75 kW motor (iron loss) takes about 2 minutes, and their fault cases do not pass yet (the
 # plant's chattering guard stops three scenarios: docs/results.md, "Faults on the zoo's motors");
 # `test_zoo` runs them all (docs/results.md gives the command). The whole zoo runs from one command (afodrive-zoo).

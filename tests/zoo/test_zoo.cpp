@@ -62,6 +62,37 @@ TEST(ZooSaturating, RatedReversalDoesNotTrip) {
   EXPECT_LT(r.track, r.limits.steady) << r.misses;
 }
 
+// The saturating motor with the firmware on its saturation curve (docs/equations.md 8.11): the
+// flux reference's d current and the observer's coefficients at the static inductance of the
+// present flux. Without them (constant Lm) the Fig. 12 reversal read 4.19 rad/s ideal and the
+// Fig. 14 hold 0.40 (docs/results.md, "Saturation"). Field weakening and the zero-speed hold meet
+// their limits; the regeneration at 5 % of rated speed meets its realistic limit (the ideal one is
+// missed: 0.48 against 0.30 rad/s, the slow mode of docs/equations.md 8.10), printed and without a
+// trip.
+TEST(ZooSaturating, StandardSetMeetsTheLimitsOnTheCurve) {
+  const std::string dir = afo::test::scratch_dir("afo_zoo_") + "/saturating_set";
+  const afo::zoo::MotorRatings m = afo::zoo::motor_ratings(afo::test::source_path("motors/motulator_2p2kw.toml"));
+  const afo::zoo::Case probe = afo::zoo::make_case(m, Kind::fig14_load_step, Variant::ideal, 11, dir, 0.0);
+  const double t_mag = afo::host::load_scenario(probe.scenario_path).drive.control.magnetise_time;
+  const struct {
+    Kind kind;
+    Variant variant;
+    bool limits;
+  } cases[] = {{Kind::fig12_reversal, Variant::ideal, true},   {Kind::fig14_load_step, Variant::ideal, true},
+               {Kind::fig14_load_step, Variant::realistic, true}, {Kind::regen_low_speed, Variant::ideal, false},
+               {Kind::regen_low_speed, Variant::realistic, true}, {Kind::field_weakening, Variant::ideal, true},
+               {Kind::loaded_start, Variant::ideal, true}};
+  for (const auto& k : cases) {
+    const afo::zoo::Case c = afo::zoo::make_case(m, k.kind, k.variant, 11, dir, t_mag);
+    const afo::zoo::Row r = afo::zoo::run_case(c, false);
+    std::printf("%s\n", afo::zoo::markdown_row(r).c_str());
+    EXPECT_EQ(r.fault, 0) << c.name << ": " << r.error;
+    if (k.limits) {
+      EXPECT_TRUE(r.pass()) << c.name << ": " << r.misses;
+    }
+  }
+}
+
 // The statistics see a defect: the same Fig. 14 case with the observer told a rotor resistance
 // 40 % high (a motor file known roughly) misses the zero-speed hold.
 TEST(ZooStatistics, AWrongMotorFileMissesTheHold) {
