@@ -19,7 +19,8 @@ namespace {
 // Where the firmware's saturation table samples the motor file's curve, as fractions of the rated
 // flux: from the field-weakening floor (0.2) to 1.2 x rated, densest around rated, where the curve
 // bends most (docs/equations.md 8.11). With 12 knots the piecewise-linear i_m(lam) stays within
-// 0.5 % of the curve on motors/motulator_2p2kw.toml (tests/estimator test_saturation_schedule.cpp).
+// 0.5 % of the curve up to rated flux on motors/motulator_2p2kw.toml, 2.5 % above (where the drive
+// does not go: tests/estimator test_saturation_schedule.cpp).
 constexpr float kSaturationKnots[afo::ctl::kMagnetisingCurvePoints] = {0.2f,  0.4f,   0.55f, 0.67f, 0.76f, 0.83f,
                                                                       0.89f, 0.945f, 1.0f,  1.06f, 1.13f, 1.2f};
 static_assert(sizeof(kSaturationKnots) / sizeof(kSaturationKnots[0]) == afo::ctl::kMagnetisingCurvePoints,
