@@ -31,7 +31,7 @@
 namespace afo {
 namespace pil {
 
-enum { kVersion = 3 };  // 3: no research options in the configuration
+enum { kVersion = 4 };  // 3: no research options in the configuration; 4: the motor's saturation table
 static const uint32_t kInputMagic = 0x4C495041u;   // "APIL"
 static const uint32_t kOutputMagic = 0x4F495041u;  // "APIO"
 static const uint32_t kTrailerMagic = 0x54495041u;  // "APIT"
@@ -199,7 +199,7 @@ class WordReader {
 };
 
 // Largest record or header, in words (buffers are sized with it).
-enum { kMaxRecordWords = 96 };
+enum { kMaxRecordWords = 128 };
 
 }  // namespace pil
 }  // namespace afo
