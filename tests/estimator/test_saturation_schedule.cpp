@@ -58,6 +58,7 @@ TEST(SaturationTable, MismatchLmScalesTheTable) {
   { std::FILE* f = std::fopen(file.c_str(), "w"); std::fputs(text.c_str(), f); std::fclose(f); }
   const auto sc = afo::host::load_scenario(file);
   const afo::fw::DriveConfig exact = config_of(kSaturating);
+  ASSERT_GT(exact.motor.saturation_points, 0);
   ASSERT_EQ(sc.drive.motor.saturation_points, exact.motor.saturation_points);
   for (int k = 0; k < exact.motor.saturation_points; ++k) {
     EXPECT_EQ(sc.drive.motor.saturation_flux[k], exact.motor.saturation_flux[k]);
