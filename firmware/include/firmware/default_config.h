@@ -15,8 +15,8 @@ namespace afo {
 namespace fw {
 
 namespace default_rules {
-// Magnetising current [A peak] at rated flux.
-inline float rated_magnetising_current(const MotorConfig& m) { return m.rated_flux / m.lm; }
+// Magnetising current [A peak] at rated flux: rated_flux / lm, or the saturation table's.
+inline float rated_magnetising_current(const MotorConfig& m) { return magnetising_current_of(m, m.rated_flux); }
 // Torque per torque-producing current at rated flux [N m per A peak]: T = 1.5 p (Lm/Lr) lam i_q.
 inline float torque_constant(const MotorConfig& m) {
   return 1.5f * static_cast<float>(m.pole_pairs) * m.lm / m.lr * m.rated_flux;

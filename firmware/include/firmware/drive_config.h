@@ -123,6 +123,33 @@ struct ProtectionConfig {
   float rs_clamp_time;       // [s], 0 = off
 };
 
+// The knots of m's saturation table that the firmware uses: saturation_points (at most
+// kMagnetisingCurvePoints), cut at the first knot that does not increase in both flux and current.
+inline int16_t usable_saturation_points(const MotorConfig& m) {
+  int16_t n = 0;
+  const int16_t points = m.saturation_points < ctl::kMagnetisingCurvePoints ? m.saturation_points
+                                                                          : static_cast<int16_t>(ctl::kMagnetisingCurvePoints);
+  float lam_prev = 0.0f, i_prev = 0.0f;
+  while (n < points && m.saturation_flux[n] > lam_prev && m.saturation_current[n] > i_prev) {
+    lam_prev = m.saturation_flux[n];
+    i_prev = m.saturation_current[n];
+    ++n;
+  }
+  return n;
+}
+
+// m's magnetising current [A peak] for the rotor flux lam >= 0 [Wb peak]: the saturation table's,
+// interpolated as the drive does (control/magnetising_curve.h, docs/equations.md 8.11), or lam / lm.
+inline float magnetising_current_of(const MotorConfig& m, float lam) {
+  const int16_t n = usable_saturation_points(m);
+  if (n <= 0) return lam / m.lm;
+  int16_t k = 0;
+  while (k < n - 1 && lam > m.saturation_flux[k]) ++k;
+  const float lam0 = k > 0 ? m.saturation_flux[k - 1] : 0.0f;
+  const float i0 = k > 0 ? m.saturation_current[k - 1] : 0.0f;
+  return m.saturation_current[k] + (m.saturation_current[k] - i0) / (m.saturation_flux[k] - lam0) * (lam - m.saturation_flux[k]);
+}
+
 struct DriveConfig {
   int16_t mode;              // ControlMode
   MotorConfig motor;

@@ -166,21 +166,6 @@ inline est::ObserverModel<float> observer_model_of(const MotorConfig& m, const P
   return est::make_observer_model(mm, h);
 }
 
-// The knots of m's saturation table that the firmware uses: saturation_points (at most
-// kMagnetisingCurvePoints), cut at the first knot that does not increase in both flux and current.
-inline int16_t usable_saturation_points(const MotorConfig& m) {
-  int16_t n = 0;
-  const int16_t points = m.saturation_points < ctl::kMagnetisingCurvePoints ? m.saturation_points
-                                                                          : static_cast<int16_t>(ctl::kMagnetisingCurvePoints);
-  float lam_prev = 0.0f, i_prev = 0.0f;
-  while (n < points && m.saturation_flux[n] > lam_prev && m.saturation_current[n] > i_prev) {
-    lam_prev = m.saturation_flux[n];
-    i_prev = m.saturation_current[n];
-    ++n;
-  }
-  return n;
-}
-
 // Speed PI for a double pole at -a [rad/s] (docs/equations.md 8.2): kp = 2 a J, ki = a^2 J, in
 // per unit (torque T_b per mechanical speed omega_b / p_p), ki per speed-loop step h_speed.
 template <typename T>
