@@ -67,6 +67,23 @@ TEST(SaturationTable, MismatchLmScalesTheTable) {
   }
 }
 
+// An identified motor file ([scenario] firmware_motor, what afodrive-commission writes) reaches
+// the firmware through the same table: its [saturation] curve is the firmware's.
+TEST(SaturationTable, FirmwareMotorFileCarriesItsCurve) {
+  const std::string file = ::testing::TempDir() + "/sat_firmware_motor.toml";
+  const std::string text = "[scenario]\nname = \"sat_firmware_motor\"\nmotor = \"" + kSaturating +
+                           "\"\nfirmware_motor = \"" + kSaturating + "\"\nduration = 0.1\n\n" + kSaturatingStage;
+  { std::FILE* f = std::fopen(file.c_str(), "w"); std::fputs(text.c_str(), f); std::fclose(f); }
+  const auto sc = afo::host::load_scenario(file);
+  const afo::fw::DriveConfig exact = config_of(kSaturating);
+  ASSERT_GT(exact.motor.saturation_points, 0);
+  ASSERT_EQ(sc.drive.motor.saturation_points, exact.motor.saturation_points);
+  for (int k = 0; k < exact.motor.saturation_points; ++k) {
+    EXPECT_EQ(sc.drive.motor.saturation_flux[k], exact.motor.saturation_flux[k]);
+    EXPECT_EQ(sc.drive.motor.saturation_current[k], exact.motor.saturation_current[k]);
+  }
+}
+
 // A motor without [saturation]: no table, and the d current is lam / Lm exactly.
 TEST(SaturationTable, LinearMotorHasNoTable) {
   const afo::fw::DriveConfig c = config_of(std::string(AFO_SOURCE_DIR) + "/motors/paper_250w.toml");
