@@ -24,6 +24,15 @@ const std::string kSaturatingStage =
     "[inverter]\nmodel = \"averaged\"\npwm_frequency = 10000\nvdc = 565.685425\n\n"
     "[sensors]\nideal = true\nadc_bits = 12\ncurrent_full_scale = 21.2\nvdc_full_scale = 850\n\n";
 
+// Writes a scenario file into the test's temporary folder.
+std::string write_scenario(const std::string& name, const std::string& text) {
+  const std::string file = ::testing::TempDir() + "/" + name + ".toml";
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return file;
+}
+
 afo::fw::DriveConfig config_of(const std::string& motor_file) {
   afo::plant::PlantConfig plant;
   return afo::host::product_drive_config(afo::cfg::load_motor_file(motor_file), plant);
@@ -52,10 +61,9 @@ TEST(SaturationTable, MagnetisingCurrentFollowsTheMotorFilesCurve) {
 
 // [mismatch] lm scales the table's static inductances with lm.
 TEST(SaturationTable, MismatchLmScalesTheTable) {
-  std::string text = "[scenario]\nname = \"sat_mismatch\"\nmotor = \"" + kSaturating +
-                     "\"\nduration = 0.1\n\n" + kSaturatingStage + "[mismatch]\nlm = 1.25\n";
-  const std::string file = ::testing::TempDir() + "/sat_mismatch.toml";
-  { std::FILE* f = std::fopen(file.c_str(), "w"); std::fputs(text.c_str(), f); std::fclose(f); }
+  const std::string file = write_scenario("sat_mismatch", "[scenario]\nname = \"sat_mismatch\"\nmotor = \"" + kSaturating +
+                                                              "\"\nduration = 0.1\n\n" + kSaturatingStage +
+                                                              "[mismatch]\nlm = 1.25\n");
   const auto sc = afo::host::load_scenario(file);
   const afo::fw::DriveConfig exact = config_of(kSaturating);
   ASSERT_GT(exact.motor.saturation_points, 0);
@@ -70,10 +78,9 @@ TEST(SaturationTable, MismatchLmScalesTheTable) {
 // An identified motor file ([scenario] firmware_motor, what afodrive-commission writes) reaches
 // the firmware through the same table: its [saturation] curve is the firmware's.
 TEST(SaturationTable, FirmwareMotorFileCarriesItsCurve) {
-  const std::string file = ::testing::TempDir() + "/sat_firmware_motor.toml";
   const std::string text = "[scenario]\nname = \"sat_firmware_motor\"\nmotor = \"" + kSaturating +
                            "\"\nfirmware_motor = \"" + kSaturating + "\"\nduration = 0.1\n\n" + kSaturatingStage;
-  { std::FILE* f = std::fopen(file.c_str(), "w"); std::fputs(text.c_str(), f); std::fclose(f); }
+  const std::string file = write_scenario("sat_firmware_motor", text);
   const auto sc = afo::host::load_scenario(file);
   const afo::fw::DriveConfig exact = config_of(kSaturating);
   ASSERT_GT(exact.motor.saturation_points, 0);
@@ -132,11 +139,10 @@ TEST(SaturationSchedule, CoefficientsAreTheModelAtTheStaticInductance) {
 // Closed loop, magnetised at standstill (ideal sensors): the plant's rotor flux is the rated flux
 // the drive commands, where lam* / Lm would put it 4 % above.
 TEST(SaturationSchedule, PlantReachesTheCommandedFlux) {
-  const std::string file = ::testing::TempDir() + "/sat_flux.toml";
   const std::string text = "[scenario]\nname = \"sat_flux\"\nmotor = \"" + kSaturating +
                            "\"\nduration = 0.8\nmode = \"sensorless\"\n\n" + kSaturatingStage +
                            "[mechanics]\nbrake_release = 10.0\n";
-  { std::FILE* f = std::fopen(file.c_str(), "w"); std::fputs(text.c_str(), f); std::fclose(f); }
+  const std::string file = write_scenario("sat_flux", text);
   const auto sc = afo::host::load_scenario(file);
   afo::host::HilSimulation sim(sc);
   const auto result = sim.run(nullptr);
