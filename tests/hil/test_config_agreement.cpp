@@ -27,10 +27,12 @@ namespace {
 using afo::fw::ConfigField;
 using afo::fw::DriveConfig;
 
-// Number of members of an aggregate (brace-initialisable from N convertible values). The probe
-// leaves members out on purpose: clang warns about it even in the unevaluated context.
+// Number of members of an aggregate (brace-initialisable from N convertible values; an array
+// member counts its elements, by brace elision). The probe leaves members out and elides the
+// arrays' braces on purpose: clang warns about both even in the unevaluated context.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wmissing-braces"
 struct AnyValue {
   template <typename X>
   operator X() const;
