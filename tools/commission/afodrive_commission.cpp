@@ -39,7 +39,11 @@ int main(int argc, char** argv) {
   std::printf("motor         %s (%s variant%s)\n", r.motor.c_str(), variant.c_str(), o.no_rotation ? ", no rotation" : "");
   std::printf("run           %.3f s simulated (standstill steps %.3f s), status %d%s\n", r.duration,
               r.standstill_duration, r.status,
-              r.status == 1 ? " (valid)" : r.status == 3 ? " (a level did not settle)" : r.status == 5 ? " (AC fit failed)" : "");
+              r.status == 1   ? " (valid)"
+              : r.status == 3 ? " (a level did not settle)"
+              : r.status == 5 ? " (AC fit failed)"
+              : r.status == 6 ? " (no-load curve not increasing)"
+                              : "");
   if (r.fault) std::printf("fault         code %d: the run tripped\n", r.fault);
   std::printf("\n| parameter | identified | true | error | limit | |\n|---|---|---|---|---|---|\n");
   for (const auto& c : r.rows) {
@@ -59,6 +63,15 @@ int main(int argc, char** argv) {
   std::printf("\nAC test impedances along the beta axis (docs/equations.md 13.2):\n");
   for (const auto& z : r.impedances)
     std::printf("  %8.3f Hz   Z = %9.4f %+9.4fj ohm\n", z.omega / (2.0 * M_PI), z.re, z.im);
+  if (!r.curve.empty()) {
+    std::printf("\nNo-load test at %.3f Hz (docs/equations.md 13.3): rated flux psi_m = %.4f Wb; the points:\n",
+                r.no_load_frequency, r.rated_flux);
+    for (const auto& c : r.curve)
+      std::printf("  i_m = %8.4f A   psi_s = %7.4f Wb   psi_m = %7.4f Wb (%5.1f %%)   plant %7.4f Wb   %+.3f %%\n", c.current,
+                  c.stator_flux, c.flux, 100.0 * c.flux / r.rated_flux, c.true_flux, 100.0 * (c.flux / c.true_flux - 1.0));
+  } else if (o.no_rotation) {
+    std::printf("\nNo-load test skipped (--no-rotation): lm is the nameplate rule's estimate, no [saturation] written.\n");
+  }
   std::printf("\n");
   for (const auto& n : r.not_identified) std::printf("| %s | not identified | | | | |\n", n.c_str());
   std::printf("\n");

@@ -26,6 +26,8 @@ Accuracy accuracy_for(Variant v) {
     a.inverter_abs *= 0.25;
     a.l_sigma_rel *= 0.25;
     a.rr_rel *= 0.25;
+    a.lm_rel *= 0.25;
+    a.curve_rel *= 0.25;
   }
   return a;
 }
@@ -83,14 +85,19 @@ TCircuit t_circuit(const id::IdentifyResult& r, double lm) {
   return {mc.ls, mc.lr, mc.rr};
 }
 
+// lm: the magnetising inductance written (identified at the rated flux, or the nameplate rule's
+// estimate without the no-load test); the curve, when the no-load test ran, replaces any
+// [saturation] table of the input file.
 void write_identified_file(const std::string& in_path, const std::string& out_path, const id::IdentifyResult& r,
-                           const std::vector<std::string>& not_identified, double lm) {
+                           const std::vector<std::string>& not_identified, double lm, bool lm_identified) {
   std::ifstream in(in_path);
   std::ostringstream out;
   out << "# Identified by afodrive-commission from the nameplate of " << fs::path(in_path).filename().string()
       << " (docs/commissioning.md).\n"
       << "# Identified: equivalent_circuit.rs, ls, lr, rr (the standstill test's transient inductance and\n"
-      << "# referred rotor resistance, as a T circuit with equal leakages on the input file's lm), [inverter_error].\n"
+      << "# referred rotor resistance, as a T circuit with equal leakages on lm), [inverter_error]"
+      << (lm_identified ? ",\n# lm (static, at the rated flux) and [saturation] (the no-load test).\n"
+                        : ".\n# lm: the nameplate rule's estimate (the no-load test did not run).\n")
       << "# Not identified (kept from the input file):";
   for (const auto& n : not_identified) out << " " << n;
   out << ".\n";
@@ -114,11 +121,17 @@ void write_identified_file(const std::string& in_path, const std::string& out_pa
   const TCircuit tc = t_circuit(r, lm);
   while (std::getline(in, line)) {
     if (!line.empty() && line[0] == '[') table = line.substr(0, line.find(']') + 1);
+    if (lm_identified && table == "[saturation]") continue;  // replaced by the identified curve below
     const size_t eq = line.find('=');
     const std::string key = eq == std::string::npos ? "" : line.substr(0, line.find_last_not_of(" \t", eq - 1) + 1);
     if (table == "[equivalent_circuit]" && key == "rs") {
       out << "rs = " << fmt(static_cast<double>(r.rs) * rs_scale) << "   # identified (input file: "
           << line.substr(line.find('=') + 1) << ")\n";
+      continue;
+    }
+    if (table == "[equivalent_circuit]" && key == "lm") {
+      out << "lm = " << fmt(lm * l_scale) << (lm_identified ? "   # identified at the rated flux" : "   # the nameplate rule's estimate")
+          << " (input file: " << line.substr(line.find('=') + 1) << ")\n";
       continue;
     }
     if (table == "[equivalent_circuit]" && (key == "ls" || key == "lr" || key == "rr")) {
@@ -134,6 +147,14 @@ void write_identified_file(const std::string& in_path, const std::string& out_pa
   out << "]   # [A]\nvoltage = [";
   for (int k = 0; k < id::kDcLevels; ++k) out << (k ? ", " : "") << fmt(r.char_voltage[k]);
   out << "]   # [V]\n";
+  if (lm_identified) {
+    out << "\n[saturation]\n# The no-load test's points (docs/equations.md 13.3): psi_m = psi_s - L_l i_m, equal leakages.\n"
+        << "kind = \"table\"\ncurrent = [";
+    for (int k = 0; k < r.no_load_levels; ++k) out << (k ? ", " : "") << fmt(r.sat_current[k]);
+    out << "]   # [A peak]\nflux = [";
+    for (int k = 0; k < r.no_load_levels; ++k) out << (k ? ", " : "") << fmt(r.sat_flux[k]);
+    out << "]   # [Wb peak]\n";
+  }
   std::ofstream(out_path) << out.str();
 }
 
@@ -152,6 +173,21 @@ Result run(const Options& o) {
   sc.plant.motor.ls = sc.plant.motor.lm + o.plant.leakage_factor * (sc.plant.motor.ls - sc.plant.motor.lm);
   sc.plant.motor.lr = sc.plant.motor.lm + o.plant.leakage_factor * (sc.plant.motor.lr - sc.plant.motor.lm);
   sc.plant.motor.rr *= o.plant.rr_factor;
+  if (o.plant.lm_factor != 1.0) {
+    auto& pm = sc.plant.motor;
+    const double f = o.plant.lm_factor;
+    pm.ls += (f - 1.0) * pm.lm;
+    pm.lr += (f - 1.0) * pm.lm;
+    pm.lm *= f;
+    if (pm.saturation) {
+      if (pm.saturation->knot_current().empty())
+        throw std::runtime_error("lm_factor: only a table [saturation] curve can be scaled");
+      std::vector<double> ci(pm.saturation->knot_current().begin() + 1, pm.saturation->knot_current().end());
+      std::vector<double> cf(pm.saturation->knot_flux().begin() + 1, pm.saturation->knot_flux().end());
+      for (double& x : cf) x *= f;
+      pm.saturation = afo::cfg::MagnetisingCurve::table(ci, cf);
+    }
+  }
   // The firmware knows the nameplate and the board (with its dead time), nothing else.
   id::Nameplate nameplate = nameplate_of(m.motor);
   nameplate.current_rms *= static_cast<float>(o.plant.nameplate_current_factor);
@@ -163,6 +199,7 @@ Result run(const Options& o) {
   trace << "t,state,identify_step,identify_percent,i_a,i_b,i_c,v_alpha,v_beta,vdc,omega_m,rs\n";
   afo::fw::DriveCommand cmd;
   cmd.identify = true;
+  cmd.identify_rotate = !o.no_rotation;
   const double period = sim.plant().period();
   const uint64_t n_max = static_cast<uint64_t>(std::llround(o.max_time / period));
   double rs_true_sum = 0.0, vdc_true_sum = 0.0, rr_true_sum = 0.0;
@@ -206,9 +243,11 @@ Result run(const Options& o) {
     res.levels.push_back({id::dc_point_axis(j), r.point_current[j], r.point_voltage[j]});
   res.duration = r.duration;
   res.end_time = sim.plant().time();
-  res.standstill_duration = r.duration;
+  res.standstill_duration = r.standstill_duration;
   for (int k = 0; k < id::kAcFrequencies; ++k) res.impedances.push_back({r.ac_omega[k], r.z_re[k], r.z_im[k]});
-  res.not_identified = {"equivalent_circuit.lm", "[saturation]", "mechanics.inertia", "friction"};
+  const bool no_load = r.no_load_levels > 0;
+  res.not_identified = {"mechanics.inertia", "friction"};
+  if (!no_load) res.not_identified.insert(res.not_identified.begin(), {"equivalent_circuit.lm", "[saturation]"});
 
   const Accuracy acc = accuracy_for(o.variant);
   const double rs_true = n_gated ? rs_true_sum / static_cast<double>(n_gated) : sc.plant.motor.rs;
@@ -251,11 +290,31 @@ Result run(const Options& o) {
     std::snprintf(name, sizeof name, "u(%.4g A)", static_cast<double>(r.char_current[k]));
     res.rows.push_back(volt(name, r.char_voltage[k], a_true));
   }
+  // The no-load test (docs/equations.md 13.3): Lm at the identified rated flux against the
+  // plant's static Lm at that flux; every point in [curve_from, curve_to] x the rated flux against
+  // the plant's curve at that current.
+  if (no_load) {
+    res.no_load_frequency = r.no_load_omega / (2.0 * M_PI);
+    res.rated_flux = r.rated_flux;
+    res.rows.push_back(rel("Lm (rated flux)", "H", r.lm, r.rated_flux / pm.i_m(r.rated_flux), acc.lm_rel));
+    for (int k = 0; k < r.no_load_levels; ++k) {
+      const double i = r.sat_current[k], psi = r.sat_flux[k], psi_true = pm.psi_m(i);
+      res.curve.push_back({i, r.sat_stator_flux[k], psi, psi_true});
+      res.curve_top = std::max(res.curve_top, psi / r.rated_flux);
+      const double fraction = psi / r.rated_flux;
+      char name[64];
+      std::snprintf(name, sizeof name, "psi_m(%.4g A), %.0f %% flux", i, 100.0 * fraction);
+      Compared c = rel(name, "Wb", psi, psi_true, acc.curve_rel);
+      c.informative = fraction < acc.curve_from - 1e-9 || fraction > acc.curve_to + 1e-9;
+      res.rows.push_back(c);
+    }
+  }
   res.pass = res.fault == 0 && r.status == id::kStatusValid;
   for (const auto& c : res.rows) res.pass = res.pass && (c.pass || c.informative);
   if (r.status == id::kStatusValid || r.status == id::kStatusNotSettled) {
     res.identified_file = (fs::path(o.out_dir) / (m.name + "_identified.toml")).string();
-    write_identified_file(m.path, res.identified_file, r, res.not_identified, m.motor.lm);
+    const double lm = no_load ? static_cast<double>(r.lm) : static_cast<double>(id::nameplate_motor(nameplate).lm);
+    write_identified_file(m.path, res.identified_file, r, res.not_identified, lm, no_load);
   }
   return res;
 }

@@ -20,6 +20,7 @@ struct PlantChange {
   double nameplate_current_factor = 1.0;  // the nameplate current the firmware is given, x this
   double leakage_factor = 1.0;    // both leakage inductances Lls, Llr x this (Lm kept)
   double rr_factor = 1.0;         // rotor resistance x this
+  double lm_factor = 1.0;         // magnetising inductance (and a [saturation] curve's flux) x this, leakages kept
 };
 
 struct Options {
@@ -58,6 +59,13 @@ struct Result {
   // The AC test's impedances: angular frequency [rad/s electrical], Z [ohm].
   struct Impedance { double omega, re, im; };
   std::vector<Impedance> impedances;
+  // The no-load test's points (docs/equations.md 13.3): magnetising current [A], stator flux
+  // along the current and magnetising flux [Wb], the plant's flux at that current [Wb].
+  struct CurvePoint { double current, stator_flux, flux, true_flux; };
+  std::vector<CurvePoint> curve;
+  double no_load_frequency = 0.0;  // [Hz] electrical
+  double rated_flux = 0.0;         // [Wb] identified psi_m at the nameplate's no-load stator flux
+  double curve_top = 0.0;          // highest point's psi_m / rated_flux
   std::vector<std::string> not_identified;  // parameters the run does not identify yet
   std::string identified_file, trace_file, plot_file;
   bool pass = false;          // every compared value within its limit, status valid, no fault
@@ -73,6 +81,9 @@ struct Accuracy {
   double inverter_abs = 0.2;  // [V] the larger of the two counts
   double l_sigma_rel = 0.05;  // transient inductance
   double rr_rel = 0.05;       // rotor resistance (referred R_R, and the T circuit's Rr)
+  double lm_rel = 0.05;       // Lm at the rated flux
+  double curve_rel = 0.05;    // the magnetising curve's flux at each point within [curve_from, curve_to] x rated
+  double curve_from = 0.5, curve_to = 1.2;
 };
 Accuracy accuracy_for(afo::zoo::Variant v);
 

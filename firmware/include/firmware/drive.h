@@ -426,7 +426,7 @@ inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveStat
         s.counter = 0;
         for (int k = 0; k < 3; ++k) s.offset_sum[k] = 0;
         detail::reset_control(p, s);
-        identify::identify_start(s.identify);
+        identify::identify_start(s.identify, cmd.identify_rotate);
       }
       break;
     case kStateCalibrating:
@@ -445,7 +445,7 @@ inline void drive_step_with(const Laws& laws, const DriveParams<T>& p, DriveStat
         s.id = cmd.run ? kStateMagnetising : cmd.identify ? kStateIdentifying : kStateIdle;
         s.counter = 0;
         detail::reset_control(p, s);
-        if (s.id == kStateIdentifying) identify::identify_start(s.identify);
+        if (s.id == kStateIdentifying) identify::identify_start(s.identify, cmd.identify_rotate);
       }
       break;
     case kStateMagnetising:

@@ -13,8 +13,16 @@ struct DriveCommand {
   bool rs_adaptation;  // enable stator-resistance adaptation
   bool clear_fault;
   bool identify;       // from idle (run off): the identification run (docs/commissioning.md); dropping it aborts
+  bool identify_rotate;  // read when the run starts: its rotating steps are allowed (the shaft turns; no load coupled)
   DriveCommand()
-      : speed_ref(0.0f), id_ref(0.0f), iq_ref(0.0f), run(false), rs_adaptation(false), clear_fault(false), identify(false) {}
+      : speed_ref(0.0f),
+        id_ref(0.0f),
+        iq_ref(0.0f),
+        run(false),
+        rs_adaptation(false),
+        clear_fault(false),
+        identify(false),
+        identify_rotate(false) {}
 };
 
 }  // namespace fw

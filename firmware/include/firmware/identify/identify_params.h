@@ -64,6 +64,28 @@ enum {
   kAcLowSettlePeriods = 2, kAcLowMeasurePeriods = 2
 };
 
+// No-load test (docs/equations.md 13.3; rotation allowed): a current vector rotating at
+// kNoLoadOfRatedFrequency x the rated frequency, held by the current loop in its own frame, drives
+// the unloaded rotor to nearly synchronous speed (the slip only what friction asks); its frequency
+// is ramped up over kNoLoadRampTime at the top level's current and down again at the end. At each
+// level, a stator flux of kNoLoadFluxFraction x the nameplate's (the no-load stator flux at the
+// rated voltage and frequency, V_peak / omega_rated), the reactive power gives the stator flux
+// along the current and so one point of the magnetising curve. Windows are whole electrical
+// periods (the inverter's sixth harmonic averages out); a level is settled as in the DC test.
+enum { kNoLoadLevels = 6, kNoLoadMinWindows = 6, kNoLoadMaxWindows = kDcMaxWindows };
+// Increasing, each level predicted from the points before it, except the last: the rated level,
+// measured after the others so that its current is interpolated between measured points and
+// lands on the rated flux (a saturating curve bends too much between points 10 % apart for Lm to
+// be interpolated there within a per cent).
+inline float no_load_flux_fraction(int16_t level) {
+  const float f[kNoLoadLevels] = {0.45f, 0.7f, 0.85f, 1.1f, 1.22f, 1.0f};
+  return f[level];
+}
+const float kNoLoadOfRatedFrequency = 0.25f;
+const float kNoLoadRampTime = 2.0f;    // [s] 0 -> the test frequency, and back at the end
+const float kNoLoadDwellTime = 0.5f;   // [s] at the test frequency before the first level (the slip decays)
+const float kNoLoadMinCurrent = 0.05f; // of the rated current: the levels' current is within [this, 1]
+
 struct IdentifyParams {
   float rated_current;        // [pu] peak
   int32_t window_steps;       // ISR periods per window
@@ -72,6 +94,10 @@ struct IdentifyParams {
   float board_dead_time;      // [s] the board's dead time if known (0 = unknown)
   float ac_high_omega;        // [rad/s electrical] the AC test's high frequency
   float lm_guess;             // [H] the configuration's magnetising inductance (the low frequency's choice)
+  float no_load_omega;        // [rad/s electrical] the no-load test's frequency (before rounding to whole periods)
+  float stator_flux_rated;    // [Wb peak] V_peak / omega_rated: the no-load stator flux at the nameplate voltage
+  int32_t ramp_steps;         // ISR periods of the no-load test's frequency ramp
+  int32_t dwell_steps;        // ISR periods at the test frequency before the first level
 };
 
 inline IdentifyParams make_identify_params(const DriveConfig& c, const PerUnitBase& b) {
@@ -84,6 +110,12 @@ inline IdentifyParams make_identify_params(const DriveConfig& c, const PerUnitBa
   p.board_dead_time = c.board.dead_time;
   p.ac_high_omega = 6.28318531f * kAcHighOfRatedFrequency * c.motor.rated_frequency;
   p.lm_guess = c.motor.lm;
+  p.no_load_omega = 6.28318531f * kNoLoadOfRatedFrequency * c.motor.rated_frequency;
+  p.stator_flux_rated = c.motor.rated_frequency > 0.0f
+                            ? c.motor.rated_voltage_ll_rms * 0.816496581f / (6.28318531f * c.motor.rated_frequency)
+                            : 0.0f;
+  p.ramp_steps = static_cast<int32_t>(kNoLoadRampTime / p.step_time + 0.5f);
+  p.dwell_steps = static_cast<int32_t>(kNoLoadDwellTime / p.step_time + 0.5f);
   return p;
 }
 

@@ -14,8 +14,11 @@ enum IdentifyStep {
   kStepNone = 0,
   kStepDcTest = 1,   // stator resistance and inverter voltage error (docs/equations.md 13.1)
   kStepDone = 2,
-  kStepAcTest = 3    // transient inductance and rotor resistance (docs/equations.md 13.2)
+  kStepAcTest = 3,   // transient inductance and rotor resistance (docs/equations.md 13.2)
+  kStepNoLoad = 4    // rotating: magnetising inductance and its saturation curve (docs/equations.md 13.3)
 };
+// The no-load test's phases.
+enum NoLoadPhase { kNoLoadRampUp = 0, kNoLoadDwell = 1, kNoLoadLevel = 2, kNoLoadRampDown = 3 };
 enum AcFrequency { kAcHigh = 0, kAcLow = 1, kAcFrequencies = 2 };
 
 enum IdentifyStatus {
@@ -24,7 +27,8 @@ enum IdentifyStatus {
   kStatusAborted = 2,    // the identify command was dropped before the end
   kStatusNotSettled = 3, // a level did not settle within kDcMaxWindows (result still written)
   kStatusBadFit = 4,     // the fit gave a non-positive or non-finite Rs
-  kStatusBadAcFit = 5    // the AC test's impedances gave a non-positive or non-finite value
+  kStatusBadAcFit = 5,   // the AC test's impedances gave a non-positive or non-finite value
+  kStatusBadNoLoad = 6   // the no-load test's curve is not increasing, or Lm is non-positive or non-finite
 };
 
 struct IdentifyResult {
@@ -50,6 +54,18 @@ struct IdentifyResult {
   float r_referred;    // [ohm] R_R = Rr (Lm / Lr)^2
   float l_referred;    // [H] L_M = Lm^2 / Lr, at standstill, incremental at the bias
   float rr;            // [ohm] T circuit with Lls = Llr: Rr = R_R Ls / L_M, Ls = L_M + sigma Ls
+  // The no-load test (docs/equations.md 13.3), rotation allowed; no_load_levels = 0 when it did
+  // not run (identify_rotate off, or the standstill record not valid).
+  int16_t no_load_levels;             // points measured
+  float no_load_omega;                // [rad/s electrical] the test frequency
+  float sat_current[kNoLoadLevels];   // magnetising current i_m = |i_s| [A peak], increasing
+  float sat_stator_flux[kNoLoadLevels];  // stator flux along the current [Wb peak]
+  float sat_flux[kNoLoadLevels];      // magnetising flux psi_m = psi_s - L_l i_m [Wb peak] (T circuit, Lls = Llr)
+  float leakage;                      // [H] L_l = Lls = Llr of the T circuit (docs/equations.md 13.2)
+  float rated_flux;                   // [Wb peak] psi_m at the nameplate's no-load stator flux
+  float rated_current;                // [A peak] i_m there
+  float lm;                           // [H] static psi_m / i_m there
+  float standstill_duration;          // [s] of the standstill steps
   float duration;                     // [s] of the whole run
 };
 
@@ -76,6 +92,18 @@ struct IdentifyState {
   float ac_i0;           // [pu] the bias
   float ac_v0;           // [pu] the commanded voltage at the measurement's start
   float ac_sum[4];       // sums of di cos, di sin, dv cos, dv sin [pu]
+  // The no-load test (no_load_test.h). Its windows reuse window_v (the DC test has ended).
+  bool rotate;           // the rotating steps are allowed (DriveCommand::identify_rotate at the start)
+  int16_t nl_phase;      // NoLoadPhase
+  int16_t nl_level;
+  int32_t nl_counter;    // ISR periods in this phase (ramps, dwell) or window (levels)
+  int32_t nl_window_steps;  // ISR periods per window: whole electrical periods
+  float nl_omega_test;   // [pu] the test frequency, rounded to whole periods of the ISR
+  float nl_omega;        // [pu] the frame's frequency now
+  float nl_theta;        // [rad] the frame's angle
+  float nl_current;      // [pu] this level's current
+  float nl_ramp_current; // [pu] the ramps' current
+  float nl_sum[4];       // this window's sums of i_d, i_q, Re(v i*), Im(v i*) [pu]
   IdentifyResult result;
   IdentifyState() { reset(); }
   // In place (no temporary: identify_start runs in the ISR).
@@ -101,6 +129,17 @@ struct IdentifyState {
     ac_i0 = 0.0f;
     ac_v0 = 0.0f;
     for (int k = 0; k < 4; ++k) ac_sum[k] = 0.0f;
+    rotate = false;
+    nl_phase = kNoLoadRampUp;
+    nl_level = 0;
+    nl_counter = 0;
+    nl_window_steps = 1;
+    nl_omega_test = 0.0f;
+    nl_omega = 0.0f;
+    nl_theta = 0.0f;
+    nl_current = 0.0f;
+    nl_ramp_current = 0.0f;
+    for (int k = 0; k < 4; ++k) nl_sum[k] = 0.0f;
     for (int k = 0; k < kDcMaxWindows; ++k) window_v[k] = 0.0f;
     result.status = kStatusNone;
     result.rs = 0.0f;
@@ -124,6 +163,18 @@ struct IdentifyState {
     result.r_referred = 0.0f;
     result.l_referred = 0.0f;
     result.rr = 0.0f;
+    result.no_load_levels = 0;
+    result.no_load_omega = 0.0f;
+    for (int k = 0; k < kNoLoadLevels; ++k) {
+      result.sat_current[k] = 0.0f;
+      result.sat_stator_flux[k] = 0.0f;
+      result.sat_flux[k] = 0.0f;
+    }
+    result.leakage = 0.0f;
+    result.rated_flux = 0.0f;
+    result.rated_current = 0.0f;
+    result.lm = 0.0f;
+    result.standstill_duration = 0.0f;
   }
 };
 
