@@ -10,6 +10,7 @@
 #include "config/motor_params.h"
 #include "firmware/faults.h"
 #include "firmware/identify/identify_state.h"
+#include "firmware/identify/magnetising_fit.h"
 #include "hal_host/scenario.h"
 
 namespace {
@@ -26,11 +27,13 @@ std::string out_dir(const std::string& name) {
   return d;
 }
 
+// The standstill steps' tests run without rotation (the no-load test has its own below).
 cm::Result run(const std::string& m, Variant v, const cm::PlantChange& change = cm::PlantChange(),
-               const std::string& tag = "") {
+               const std::string& tag = "", bool rotate = false) {
   cm::Options o;
   o.motor_path = motor(m);
   o.variant = v;
+  o.no_rotation = !rotate;
   o.out_dir = out_dir(m + (v == Variant::ideal ? "_ideal" : "_realistic") + tag);
   o.plant = change;
   return cm::run(o);
@@ -129,17 +132,31 @@ TEST(Commission, OpenPhaseDuringIdentificationTrips) {
   EXPECT_FALSE(r.pass);
 }
 
-// A nameplate current wrong by a factor of 2 either way (the levels, the AC test's bias and the
-// current loop's design follow it) leaves every identified value within its limit on the paper
-// motor.
+// A nameplate current wrong by a factor of 2 either way (the levels, the AC test's bias, the
+// no-load test's current limit and the current loop's design follow it) on the paper motor: twice
+// the current leaves every identified value within its limit, the no-load test's Lm and curve
+// included; half the current (below the rated magnetising current) leaves the standstill values
+// within their limits and stops the no-load test with kStatusFluxNotReached (the rated flux
+// needs more than the believed rated current), with no Lm and no identified file.
 TEST(Commission, NameplateCurrentWrongByTwoStaysWithinAccuracy) {
   for (const double factor : {2.0, 0.5}) {
     cm::PlantChange wrong;
     wrong.nameplate_current_factor = factor;
-    const cm::Result r = run("paper_250w", Variant::realistic, wrong, factor > 1.0 ? "_i2" : "_i05");
+    const cm::Result r = run("paper_250w", Variant::realistic, wrong, factor > 1.0 ? "_i2" : "_i05", true);
     EXPECT_EQ(r.fault, 0) << factor;
-    EXPECT_EQ(r.status, id::kStatusValid) << factor;
     for (const auto& c : r.rows) EXPECT_TRUE(c.pass || c.informative) << factor << " " << c.name << " error " << c.error;
+    if (factor > 1.0) {
+      EXPECT_EQ(r.status, id::kStatusValid) << factor;
+      EXPECT_EQ(r.curve.size(), static_cast<size_t>(id::kNoLoadLevels));
+      EXPECT_TRUE(row(r, "Lm (rated flux)").pass);
+    } else {
+      EXPECT_EQ(r.status, id::kStatusFluxNotReached);
+      EXPECT_GE(r.curve.size(), 2u);
+      EXPECT_LT(r.curve_top, id::kNoLoadRatedReach);
+      for (const auto& c : r.rows) EXPECT_NE(c.name, "Lm (rated flux)");
+      EXPECT_TRUE(r.identified_file.empty());
+      EXPECT_TRUE(row(r, "Rs").pass);
+    }
   }
 }
 
@@ -169,6 +186,89 @@ TEST(Commission, IdentifiedFileIsTheFirmwaresBelief) {
   // The identified amplitude A = V_dc t_d / T + v_0 with the board's known 1 us: the rest is the drop.
   EXPECT_NEAR(sc.drive.board.device_drop, std::max(0.0, ident.inverter_error->amplitude - ident.inverter_error->vdc * 1e-6 * 10e3), 1e-4);
   EXPECT_TRUE(sc.drive.control.deadtime_compensation);
+}
+
+// The no-load test (docs/equations.md 13.3) on three motors without saturation: Lm at the rated
+// flux within 5 % and every point of the curve within 5 % (50-120 % of the rated flux); with
+// teeth: the plant's Lm x 1.1 (leakages kept) moves the identified Lm by 10 % (+-1.5 points).
+const char* const kNoLoadMotors[] = {"paper_250w", "krause_2p2kw", "generic_2p2kw"};
+
+class CommissionNoLoad : public ::testing::TestWithParam<const char*> {};
+
+void expect_curve_within(const cm::Result& r, const std::string& what) {
+  int in_band = 0;
+  for (const auto& c : r.rows) {
+    if (c.name.rfind("psi_m(", 0) != 0 || c.informative) continue;
+    ++in_band;
+    EXPECT_TRUE(c.pass) << what << " " << c.name << " error " << c.error;
+  }
+  EXPECT_GE(in_band, 3) << what;  // the band holds at least three points
+  EXPECT_TRUE(row(r, "Lm (rated flux)").pass) << what << " Lm error " << row(r, "Lm (rated flux)").error;
+}
+
+TEST_P(CommissionNoLoad, MagnetisingInductanceFollowsThePlant) {
+  const cm::Result base = run(GetParam(), Variant::realistic, cm::PlantChange(), "_nl", true);
+  ASSERT_EQ(base.fault, 0);
+  ASSERT_EQ(base.status, id::kStatusValid);
+  ASSERT_EQ(base.curve.size(), static_cast<size_t>(id::kNoLoadLevels));
+  expect_curve_within(base, GetParam());
+  EXPECT_LT(base.duration, 60.0);
+  EXPECT_GT(base.curve_top, 1.2);
+
+  cm::PlantChange lm_up;
+  lm_up.lm_factor = 1.1;
+  const cm::Result r1 = run(GetParam(), Variant::realistic, lm_up, "_lm", true);
+  ASSERT_EQ(r1.status, id::kStatusValid);
+  EXPECT_NEAR(ratio(r1, base, "Lm (rated flux)", true), 1.1, 1e-6) << GetParam();  // a linear plant
+  EXPECT_NEAR(ratio(r1, base, "Lm (rated flux)"), 1.1, 0.015) << GetParam();
+  expect_curve_within(r1, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Zoo, CommissionNoLoad, ::testing::ValuesIn(kNoLoadMotors));
+
+// The saturated 2.2 kW motor (motors/motulator_2p2kw.toml, a measured curve): every identified
+// point within 5 % of the plant's curve, Lm at the rated flux within 5 %; with teeth: the curve's
+// flux x 1.1 moves the identified Lm as it moves the plant's at the identified rated flux (+-1.5
+// points). The identified file carries the curve in place of the input file's table.
+TEST(Commission, SaturationCurveOfTheSaturatedMotor) {
+  const cm::Result base = run("motulator_2p2kw", Variant::realistic, cm::PlantChange(), "_nl", true);
+  ASSERT_EQ(base.fault, 0);
+  ASSERT_EQ(base.status, id::kStatusValid);
+  expect_curve_within(base, "motulator_2p2kw");
+  // The curve is not a line: the static Lm falls by more than 10 % from the lowest point to the highest.
+  ASSERT_GE(base.curve.size(), 4u);
+  const auto& lo = base.curve.front();
+  const auto& hi = base.curve.back();
+  EXPECT_LT((hi.flux / hi.current) / (lo.flux / lo.current), 0.9);
+
+  cm::PlantChange lm_up;
+  lm_up.lm_factor = 1.1;
+  const cm::Result r1 = run("motulator_2p2kw", Variant::realistic, lm_up, "_lm", true);
+  ASSERT_EQ(r1.status, id::kStatusValid);
+  EXPECT_GT(ratio(r1, base, "Lm (rated flux)", true), 1.05);
+  EXPECT_NEAR(ratio(r1, base, "Lm (rated flux)"), ratio(r1, base, "Lm (rated flux)", true), 0.015);
+  expect_curve_within(r1, "motulator_2p2kw x 1.1");
+
+  ASSERT_FALSE(base.identified_file.empty());
+  const afo::cfg::MotorParams ident = afo::cfg::load_motor_file(base.identified_file);
+  EXPECT_NEAR(ident.lm, row(base, "Lm (rated flux)").identified, 1e-6 * ident.lm);
+  ASSERT_TRUE(ident.saturation.has_value());
+  for (const auto& c : base.curve) EXPECT_NEAR(ident.psi_m(c.current), c.flux, 1e-6 * c.flux);
+}
+
+// Without rotation the no-load test is skipped: no curve, the identified file's lm is the
+// nameplate rule's estimate and it has no [saturation] table.
+TEST(Commission, NoRotationSkipsTheNoLoadTest) {
+  const cm::Result r = run("motulator_2p2kw", Variant::realistic, cm::PlantChange(), "_norot", false);
+  ASSERT_EQ(r.fault, 0);
+  EXPECT_TRUE(r.curve.empty());
+  EXPECT_NEAR(r.duration, r.standstill_duration, 1e-6);
+  for (const auto& c : r.rows) EXPECT_NE(c.name, "Lm (rated flux)");
+  ASSERT_FALSE(r.identified_file.empty());
+  const afo::cfg::MotorParams ident = afo::cfg::load_motor_file(r.identified_file);
+  EXPECT_FALSE(ident.saturation.has_value());
+  const afo::cfg::MotorParams input = afo::cfg::load_motor_file(motor("motulator_2p2kw"));
+  EXPECT_GT(std::fabs(ident.lm / input.lm - 1.0), 0.02);  // not the input file's value
 }
 
 }  // namespace

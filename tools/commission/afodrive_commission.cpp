@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
               : r.status == 3 ? " (a level did not settle)"
               : r.status == 5 ? " (AC fit failed)"
               : r.status == 6 ? " (no-load curve not increasing)"
+              : r.status == 7 ? " (the rated flux needs more than the nameplate current: check the nameplate current and voltage)"
                               : "");
   if (r.fault) std::printf("fault         code %d: the run tripped\n", r.fault);
   std::printf("\n| parameter | identified | true | error | limit | |\n|---|---|---|---|---|---|\n");
@@ -68,7 +69,8 @@ int main(int argc, char** argv) {
                 r.no_load_frequency, r.rated_flux);
     for (const auto& c : r.curve)
       std::printf("  i_m = %8.4f A   psi_s = %7.4f Wb   psi_m = %7.4f Wb (%5.1f %%)   plant %7.4f Wb   %+.3f %%\n", c.current,
-                  c.stator_flux, c.flux, 100.0 * c.flux / r.rated_flux, c.true_flux, 100.0 * (c.flux / c.true_flux - 1.0));
+                  c.stator_flux, c.flux, r.rated_flux > 0.0 ? 100.0 * c.flux / r.rated_flux : 0.0, c.true_flux,
+                  100.0 * (c.flux / c.true_flux - 1.0));
   } else if (o.no_rotation) {
     std::printf("\nNo-load test skipped (--no-rotation): lm is the nameplate rule's estimate, no [saturation] written.\n");
   }

@@ -87,7 +87,7 @@ TCircuit t_circuit(const id::IdentifyResult& r, double lm) {
 
 // lm: the magnetising inductance written (identified at the rated flux, or the nameplate rule's
 // estimate without the no-load test); the curve, when the no-load test ran, replaces any
-// [saturation] table of the input file.
+// [saturation] table of the input file, which is dropped without it.
 void write_identified_file(const std::string& in_path, const std::string& out_path, const id::IdentifyResult& r,
                            const std::vector<std::string>& not_identified, double lm, bool lm_identified) {
   std::ifstream in(in_path);
@@ -97,7 +97,7 @@ void write_identified_file(const std::string& in_path, const std::string& out_pa
       << "# Identified: equivalent_circuit.rs, ls, lr, rr (the standstill test's transient inductance and\n"
       << "# referred rotor resistance, as a T circuit with equal leakages on lm), [inverter_error]"
       << (lm_identified ? ",\n# lm (static, at the rated flux) and [saturation] (the no-load test).\n"
-                        : ".\n# lm: the nameplate rule's estimate (the no-load test did not run).\n")
+                        : ".\n# lm: the nameplate rule's estimate (the no-load test did not run); no [saturation].\n")
       << "# Not identified (kept from the input file):";
   for (const auto& n : not_identified) out << " " << n;
   out << ".\n";
@@ -121,7 +121,8 @@ void write_identified_file(const std::string& in_path, const std::string& out_pa
   const TCircuit tc = t_circuit(r, lm);
   while (std::getline(in, line)) {
     if (!line.empty() && line[0] == '[') table = line.substr(0, line.find(']') + 1);
-    if (lm_identified && table == "[saturation]") continue;  // replaced by the identified curve below
+    // The input's curve is the truth's: replaced by the identified one, or dropped (the nameplate's lm is constant).
+    if (table == "[saturation]") continue;
     const size_t eq = line.find('=');
     const std::string key = eq == std::string::npos ? "" : line.substr(0, line.find_last_not_of(" \t", eq - 1) + 1);
     if (table == "[equivalent_circuit]" && key == "rs") {
@@ -296,16 +297,20 @@ Result run(const Options& o) {
   if (no_load) {
     res.no_load_frequency = r.no_load_omega / (2.0 * M_PI);
     res.rated_flux = r.rated_flux;
-    res.rows.push_back(rel("Lm (rated flux)", "H", r.lm, r.rated_flux / pm.i_m(r.rated_flux), acc.lm_rel));
+    // Without an Lm (kStatusFluxNotReached: the rated flux needs more than the nameplate
+    // current) the points are shown against the nameplate's stator flux and not judged.
+    const bool have_lm = r.lm > 0.0f && r.rated_flux > 0.0f;
+    if (have_lm) res.rows.push_back(rel("Lm (rated flux)", "H", r.lm, r.rated_flux / pm.i_m(r.rated_flux), acc.lm_rel));
+    const double psi_s_rated = sim.drive().params().identify.stator_flux_rated;
     for (int k = 0; k < r.no_load_levels; ++k) {
       const double i = r.sat_current[k], psi = r.sat_flux[k], psi_true = pm.psi_m(i);
       res.curve.push_back({i, r.sat_stator_flux[k], psi, psi_true});
-      res.curve_top = std::max(res.curve_top, psi / r.rated_flux);
-      const double fraction = psi / r.rated_flux;
+      const double fraction = have_lm ? psi / r.rated_flux : r.sat_stator_flux[k] / psi_s_rated;
+      res.curve_top = std::max(res.curve_top, fraction);
       char name[64];
       std::snprintf(name, sizeof name, "psi_m(%.4g A), %.0f %% flux", i, 100.0 * fraction);
       Compared c = rel(name, "Wb", psi, psi_true, acc.curve_rel);
-      c.informative = fraction < acc.curve_from - 1e-9 || fraction > acc.curve_to + 1e-9;
+      c.informative = !have_lm || fraction < acc.curve_from - 1e-9 || fraction > acc.curve_to + 1e-9;
       res.rows.push_back(c);
     }
   }

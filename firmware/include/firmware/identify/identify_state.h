@@ -28,7 +28,8 @@ enum IdentifyStatus {
   kStatusNotSettled = 3, // a level did not settle within kDcMaxWindows (result still written)
   kStatusBadFit = 4,     // the fit gave a non-positive or non-finite Rs
   kStatusBadAcFit = 5,   // the AC test's impedances gave a non-positive or non-finite value
-  kStatusBadNoLoad = 6   // the no-load test's curve is not increasing, or Lm is non-positive or non-finite
+  kStatusBadNoLoad = 6,  // the no-load test's curve is not increasing, or Lm is non-positive or non-finite
+  kStatusFluxNotReached = 7  // the nameplate's rated flux needs more than its rated current (check the nameplate)
 };
 
 struct IdentifyResult {

@@ -42,8 +42,7 @@ template <typename T>
 inline void identify_finish(const DriveParams<T>& p, IdentifyState& id, int16_t status) {
   IdentifyResult& r = id.result;
   r.duration = static_cast<float>(id.steps) * p.identify.step_time;
-  if (status == kStatusValid && r.no_load_levels > 0 && !fit_magnetising_curve(r, p.identify.stator_flux_rated))
-    status = kStatusBadNoLoad;
+  if (status == kStatusValid && r.no_load_levels > 0) status = fit_magnetising_curve(r, p.identify.stator_flux_rated);
   r.status = status == kStatusValid && id.not_settled ? static_cast<int16_t>(kStatusNotSettled) : status;
   id.step = kStepDone;
   id.percent = 100.0f;

@@ -60,25 +60,31 @@ inline void sort_curve(IdentifyResult& r) {
 // The rated point: where the measured stator flux (increasing with the current) equals the
 // nameplate's no-load stator flux. The current there is the quadratic i(psi_s) through the three
 // points nearest to it (the rated level was aimed at it, so this corrects only its small miss).
-// psi_m = psi_s - L_l i and Lm = psi_m / i_m there. Sorts the points; returns false if they do
-// not increase in current and in both fluxes, or Lm is not positive and finite.
-inline bool fit_magnetising_curve(IdentifyResult& r, float stator_flux_rated) {
+// psi_m = psi_s - L_l i and Lm = psi_m / i_m there. Sorts the points; returns kStatusBadNoLoad if
+// they do not increase in current and in both fluxes, or Lm is not positive and finite;
+// kStatusFluxNotReached if the highest point, at the rated current, stays below
+// kNoLoadRatedReach x the rated flux (the nameplate's current or voltage is wrong: Lm is not
+// extrapolated there); else kStatusValid.
+const float kNoLoadRatedReach = 0.98f;
+inline int16_t fit_magnetising_curve(IdentifyResult& r, float stator_flux_rated) {
   const int16_t n = r.no_load_levels;
-  if (n < 2 || !(stator_flux_rated > 0.0f)) return false;
+  if (n < 2 || !(stator_flux_rated > 0.0f)) return static_cast<int16_t>(kStatusBadNoLoad);
   sort_curve(r);
   for (int16_t k = 1; k < n; ++k) {
     if (!(r.sat_current[k] > r.sat_current[k - 1]) || !(r.sat_flux[k] > r.sat_flux[k - 1]) ||
         !(r.sat_stator_flux[k] > r.sat_stator_flux[k - 1]))
-      return false;
+      return static_cast<int16_t>(kStatusBadNoLoad);
   }
-  if (!(r.sat_current[0] > 0.0f) || !(r.sat_flux[0] > 0.0f)) return false;
+  if (!(r.sat_current[0] > 0.0f) || !(r.sat_flux[0] > 0.0f)) return static_cast<int16_t>(kStatusBadNoLoad);
+  if (!(r.sat_stator_flux[n - 1] >= kNoLoadRatedReach * stator_flux_rated))
+    return static_cast<int16_t>(kStatusFluxNotReached);
   int16_t m = 0;
   const int16_t j0 = curve_nearest(r, n, stator_flux_rated, m);
   const float i_rated = curve_current_at(r, j0, m, stator_flux_rated);
   r.rated_current = i_rated;
   r.rated_flux = stator_flux_rated - r.leakage * i_rated;
   r.lm = i_rated > 0.0f ? r.rated_flux / i_rated : 0.0f;
-  return r.lm > 0.0f && r.lm < 1.0e6f;
+  return r.lm > 0.0f && r.lm < 1.0e6f ? static_cast<int16_t>(kStatusValid) : static_cast<int16_t>(kStatusBadNoLoad);
 }
 
 }  // namespace identify

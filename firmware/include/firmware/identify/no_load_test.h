@@ -163,8 +163,16 @@ inline bool no_load_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
     id.nl_counter = 0;
     return true;
   }
-  // At the rated current no level can go higher: the rated level is next.
-  const bool at_limit = !(id.result.sat_current[id.result.no_load_levels - 1] < 0.995f * rated_a);
+  // At the rated current no level can go higher: the rated level is next, unless this point is
+  // below the rated flux too (the rated level would repeat it: the run ends, and the fit reports
+  // kStatusFluxNotReached).
+  const IdentifyResult& r = id.result;
+  const bool at_limit = !(r.sat_current[r.no_load_levels - 1] < 0.995f * rated_a);
+  if (at_limit && r.sat_stator_flux[r.no_load_levels - 1] < no_load_flux_fraction(last) * ip.stator_flux_rated) {
+    id.nl_phase = kNoLoadRampDown;
+    id.nl_counter = 0;
+    return true;
+  }
   const int16_t next = at_limit ? last : static_cast<int16_t>(id.nl_level + 1);
   id.nl_level = next;
   id.nl_current = no_load_next_current(id.result, ip, rated_a, next) / b.current;
