@@ -28,6 +28,7 @@ Accuracy accuracy_for(Variant v) {
     a.rr_rel *= 0.25;
     a.lm_rel *= 0.25;
     a.curve_rel *= 0.25;
+    a.inertia_rel *= 0.25;
   }
   return a;
 }
@@ -96,7 +97,7 @@ void write_identified_file(const std::string& in_path, const std::string& out_pa
       << " (docs/commissioning.md).\n"
       << "# Identified: equivalent_circuit.rs, ls, lr, rr (the standstill test's transient inductance and\n"
       << "# referred rotor resistance, as a T circuit with equal leakages on lm), [inverter_error]"
-      << (lm_identified ? ",\n# lm (static, at the rated flux) and [saturation] (the no-load test).\n"
+      << (lm_identified ? ",\n# lm (static, at the rated flux), [saturation] and mechanics.inertia (the no-load test).\n"
                         : ".\n# lm: the nameplate rule's estimate (the no-load test did not run); no [saturation].\n")
       << "# Not identified (kept from the input file):";
   for (const auto& n : not_identified) out << " " << n;
@@ -128,6 +129,11 @@ void write_identified_file(const std::string& in_path, const std::string& out_pa
     if (table == "[equivalent_circuit]" && key == "rs") {
       out << "rs = " << fmt(static_cast<double>(r.rs) * rs_scale) << "   # identified (input file: "
           << line.substr(line.find('=') + 1) << ")\n";
+      continue;
+    }
+    if (table == "[mechanics]" && key == "inertia" && r.inertia > 0.0f) {
+      out << "inertia = " << fmt(r.inertia) << "   # identified from the ramps (input file: " << line.substr(line.find('=') + 1)
+          << ")\n";
       continue;
     }
     if (table == "[equivalent_circuit]" && key == "lm") {
@@ -174,6 +180,7 @@ Result run(const Options& o) {
   sc.plant.motor.ls = sc.plant.motor.lm + o.plant.leakage_factor * (sc.plant.motor.ls - sc.plant.motor.lm);
   sc.plant.motor.lr = sc.plant.motor.lm + o.plant.leakage_factor * (sc.plant.motor.lr - sc.plant.motor.lm);
   sc.plant.motor.rr *= o.plant.rr_factor;
+  sc.plant.motor.inertia *= o.plant.inertia_factor;
   if (o.plant.lm_factor != 1.0) {
     auto& pm = sc.plant.motor;
     const double f = o.plant.lm_factor;
@@ -247,7 +254,8 @@ Result run(const Options& o) {
   res.standstill_duration = r.standstill_duration;
   for (int k = 0; k < id::kAcFrequencies; ++k) res.impedances.push_back({r.ac_omega[k], r.z_re[k], r.z_im[k]});
   const bool no_load = r.no_load_levels > 0;
-  res.not_identified = {"mechanics.inertia", "friction"};
+  res.not_identified = {"friction"};
+  if (r.inertia <= 0.0f) res.not_identified.insert(res.not_identified.begin(), "mechanics.inertia");
   if (!no_load) res.not_identified.insert(res.not_identified.begin(), {"equivalent_circuit.lm", "[saturation]"});
 
   const Accuracy acc = accuracy_for(o.variant);
@@ -313,6 +321,10 @@ Result run(const Options& o) {
       c.informative = !have_lm || fraction < acc.curve_from - 1e-9 || fraction > acc.curve_to + 1e-9;
       res.rows.push_back(c);
     }
+    // The inertia from the two ramps (docs/equations.md 13.4) against the plant's.
+    if (r.inertia > 0.0f) res.rows.push_back(rel("J (ramps)", "kg m^2", r.inertia, pm.inertia, acc.inertia_rel));
+    res.ramp_torque_up = r.ramp_torque[0];
+    res.ramp_torque_down = r.ramp_torque[1];
   }
   res.pass = res.fault == 0 && r.status == id::kStatusValid;
   for (const auto& c : res.rows) res.pass = res.pass && (c.pass || c.informative);

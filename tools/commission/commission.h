@@ -20,6 +20,7 @@ struct PlantChange {
   double nameplate_current_factor = 1.0;  // the nameplate current the firmware is given, x this
   double leakage_factor = 1.0;    // both leakage inductances Lls, Llr x this (Lm kept)
   double rr_factor = 1.0;         // rotor resistance x this
+  double inertia_factor = 1.0;    // the rotor's inertia x this
   double lm_factor = 1.0;         // magnetising inductance (and a [saturation] curve's flux) x this, leakages kept
 };
 
@@ -66,6 +67,7 @@ struct Result {
   double no_load_frequency = 0.0;  // [Hz] electrical
   double rated_flux = 0.0;         // [Wb] identified psi_m at the nameplate's no-load stator flux
   double curve_top = 0.0;          // highest point's psi_m / rated_flux
+  double ramp_torque_up = 0.0, ramp_torque_down = 0.0;  // [N m] the ramps' mean air-gap torques
   std::vector<std::string> not_identified;  // parameters the run does not identify yet
   std::string identified_file, trace_file, plot_file;
   bool pass = false;          // every compared value within its limit, status valid, no fault
@@ -84,6 +86,7 @@ struct Accuracy {
   double lm_rel = 0.05;       // Lm at the rated flux
   double curve_rel = 0.05;    // the magnetising curve's flux at each point within [curve_from, curve_to] x rated
   double curve_from = 0.5, curve_to = 1.2;
+  double inertia_rel = 0.05;
 };
 Accuracy accuracy_for(afo::zoo::Variant v);
 

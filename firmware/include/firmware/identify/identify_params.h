@@ -85,6 +85,15 @@ const float kNoLoadOfRatedFrequency = 0.25f;
 const float kNoLoadRampTime = 2.0f;    // [s] 0 -> the test frequency, and back at the end
 const float kNoLoadDwellTime = 0.5f;   // [s] at the test frequency before the first level (the slip decays)
 const float kNoLoadMinCurrent = 0.05f; // of the rated current: the levels' current is within [this, 1]
+// Before each ramp the ramps' current is held until the rotor flux has settled (the ramps' air-gap
+// power must carry no change of the magnetic energy, 13.4): kNoLoadSettleTr x T_r as the AC test
+// estimates it (L_M / R_R), within [kNoLoadSettleMin, kNoLoadSettleMax].
+const float kNoLoadSettleTr = 6.0f;
+const float kNoLoadSettleMin = 0.3f, kNoLoadSettleMax = 3.0f;  // [s]
+// The ramps measure the inertia (docs/equations.md 13.4) where the stator frequency is within
+// these fractions of the test frequency: the same frequencies while accelerating and braking,
+// each band starting a quarter of the ramp after its start (the slip's transient has decayed).
+const float kRampBandFrom = 0.25f, kRampBandTo = 0.75f;
 
 struct IdentifyParams {
   float rated_current;        // [pu] peak
@@ -98,6 +107,7 @@ struct IdentifyParams {
   float stator_flux_rated;    // [Wb peak] V_peak / omega_rated: the no-load stator flux at the nameplate voltage
   int32_t ramp_steps;         // ISR periods of the no-load test's frequency ramp
   int32_t dwell_steps;        // ISR periods at the test frequency before the first level
+  float pole_pairs;
 };
 
 inline IdentifyParams make_identify_params(const DriveConfig& c, const PerUnitBase& b) {
@@ -116,6 +126,7 @@ inline IdentifyParams make_identify_params(const DriveConfig& c, const PerUnitBa
                             : 0.0f;
   p.ramp_steps = static_cast<int32_t>(kNoLoadRampTime / p.step_time + 0.5f);
   p.dwell_steps = static_cast<int32_t>(kNoLoadDwellTime / p.step_time + 0.5f);
+  p.pole_pairs = static_cast<float>(c.motor.pole_pairs);
   return p;
 }
 

@@ -17,8 +17,15 @@ enum IdentifyStep {
   kStepAcTest = 3,   // transient inductance and rotor resistance (docs/equations.md 13.2)
   kStepNoLoad = 4    // rotating: magnetising inductance and its saturation curve (docs/equations.md 13.3)
 };
-// The no-load test's phases.
-enum NoLoadPhase { kNoLoadRampUp = 0, kNoLoadDwell = 1, kNoLoadLevel = 2, kNoLoadRampDown = 3 };
+// The no-load test's phases, in order.
+enum NoLoadPhase {
+  kNoLoadMagnetise = 0,  // the ramps' current on a fixed axis: the rotor flux settles (no torque)
+  kNoLoadRampUp = 1,
+  kNoLoadDwell = 2,      // at the test frequency: the slip settles
+  kNoLoadLevel = 3,
+  kNoLoadSettle = 4,     // the ramps' current at the test frequency: the rotor flux settles
+  kNoLoadRampDown = 5
+};
 enum AcFrequency { kAcHigh = 0, kAcLow = 1, kAcFrequencies = 2 };
 
 enum IdentifyStatus {
@@ -66,6 +73,10 @@ struct IdentifyResult {
   float rated_flux;                   // [Wb peak] psi_m at the nameplate's no-load stator flux
   float rated_current;                // [A peak] i_m there
   float lm;                           // [H] static psi_m / i_m there
+  // The ramps (docs/equations.md 13.4): the air-gap torque's means at the same stator
+  // frequencies while accelerating and while braking, and the inertia from their difference.
+  float ramp_torque[2];               // [N m] ramp up, ramp down
+  float inertia;                      // [kg m^2] 0 when not measured
   float standstill_duration;          // [s] of the standstill steps
   float duration;                     // [s] of the whole run
 };
@@ -99,12 +110,15 @@ struct IdentifyState {
   int16_t nl_level;
   int32_t nl_counter;    // ISR periods in this phase (ramps, dwell) or window (levels)
   int32_t nl_window_steps;  // ISR periods per window: whole electrical periods
+  int32_t nl_settle_steps;  // ISR periods of kNoLoadMagnetise and kNoLoadSettle (a few T_r)
   float nl_omega_test;   // [pu] the test frequency, rounded to whole periods of the ISR
   float nl_omega;        // [pu] the frame's frequency now
   float nl_theta;        // [rad] the frame's angle
   float nl_current;      // [pu] this level's current
   float nl_ramp_current; // [pu] the ramps' current
   float nl_sum[4];       // this window's sums of i_d, i_q, Re(v i*), Im(v i*) [pu]
+  float ramp_sum[2];     // sums of the air-gap power over the frequency, (P - Rs |i|^2) / omega [pu], up and down
+  int32_t ramp_count[2];
   IdentifyResult result;
   IdentifyState() { reset(); }
   // In place (no temporary: identify_start runs in the ISR).
@@ -131,7 +145,8 @@ struct IdentifyState {
     ac_v0 = 0.0f;
     for (int k = 0; k < 4; ++k) ac_sum[k] = 0.0f;
     rotate = false;
-    nl_phase = kNoLoadRampUp;
+    nl_phase = kNoLoadMagnetise;
+    nl_settle_steps = 0;
     nl_level = 0;
     nl_counter = 0;
     nl_window_steps = 1;
@@ -141,6 +156,10 @@ struct IdentifyState {
     nl_current = 0.0f;
     nl_ramp_current = 0.0f;
     for (int k = 0; k < 4; ++k) nl_sum[k] = 0.0f;
+    for (int k = 0; k < 2; ++k) {
+      ramp_sum[k] = 0.0f;
+      ramp_count[k] = 0;
+    }
     for (int k = 0; k < kDcMaxWindows; ++k) window_v[k] = 0.0f;
     result.status = kStatusNone;
     result.rs = 0.0f;
@@ -175,6 +194,9 @@ struct IdentifyState {
     result.rated_flux = 0.0f;
     result.rated_current = 0.0f;
     result.lm = 0.0f;
+    result.ramp_torque[0] = 0.0f;
+    result.ramp_torque[1] = 0.0f;
+    result.inertia = 0.0f;
     result.standstill_duration = 0.0f;
   }
 };

@@ -2,16 +2,17 @@
 #define AFODRIVE_FIRMWARE_IDENTIFY_NO_LOAD_TEST_H
 // The no-load test, one ISR period (docs/equations.md 13.3; only with rotation allowed): a
 // current vector turning at a fraction of the rated frequency, held by the current loop in its
-// own frame, pulls the unloaded rotor to nearly synchronous speed. The frequency ramps up at the
-// top level's current, dwells, the levels are measured one after the other (each level's current
+// own frame, pulls the unloaded rotor to nearly synchronous speed. The rotor is magnetised at the
+// ramps' current (the top level's), the frequency ramps up, dwells, the levels are measured one after the other (each level's current
 // predicted from the points before it so that its stator flux lands near its fraction of the
-// nameplate's; the rated level last), and the frequency ramps down at the end, which brakes the
-// rotor back to standstill. At each level the reactive power gives the stator flux along the current.
+// nameplate's; the rated level last), the ramps' current settles again, and the frequency ramps
+// down, which brakes the rotor back to standstill. The two ramps give the inertia (13.4). At each level the reactive power gives the stator flux along the current.
 #include <math.h>
 
 #include "firmware/identify/current_hold.h"
 #include "firmware/identify/inverter_fit.h"
 #include "firmware/identify/magnetising_fit.h"
+#include "firmware/identify/ramp_inertia.h"
 #include "numeric/convert.h"
 #include "numeric/scalar.h"
 
@@ -63,8 +64,12 @@ inline void no_load_start(const DriveParams<T>& p, IdentifyState& id) {
   id.nl_window_steps = periods * per_period;
   id.nl_omega_test = 6.28318531f / period_time / b.speed;
   id.nl_omega = 0.0f;
-  id.nl_theta = 0.0f;
-  id.nl_phase = kNoLoadRampUp;
+  id.nl_theta = 1.57079633f;  // the DC test's last axis (beta): its rotor flux makes no torque with the current
+  id.nl_phase = kNoLoadMagnetise;
+  const IdentifyResult& r = id.result;
+  float settle = r.r_referred > 0.0f ? kNoLoadSettleTr * r.l_referred / r.r_referred : kNoLoadSettleMax;
+  settle = !(settle > kNoLoadSettleMin) ? kNoLoadSettleMin : settle > kNoLoadSettleMax ? kNoLoadSettleMax : settle;
+  id.nl_settle_steps = static_cast<int32_t>(settle / ip.step_time + 0.5f);
   id.nl_level = 0;
   id.nl_counter = 0;
   const float l_guess = no_load_inductance_guess(id.result, ip);
@@ -128,28 +133,34 @@ inline bool no_load_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
   finished = false;
   const float ramp = static_cast<float>(id.nl_counter) / static_cast<float>(ip.ramp_steps > 0 ? ip.ramp_steps : 1);
   float i_ref = id.nl_phase == kNoLoadLevel ? id.nl_current : id.nl_ramp_current;
-  id.nl_omega = id.nl_phase == kNoLoadRampUp     ? id.nl_omega_test * ramp
+  id.nl_omega = id.nl_phase == kNoLoadMagnetise  ? 0.0f
+                : id.nl_phase == kNoLoadRampUp   ? id.nl_omega_test * ramp
                 : id.nl_phase == kNoLoadRampDown ? id.nl_omega_test * (1.0f - ramp)
                                                  : id.nl_omega_test;
   const num::Complex<T> unit = num::unit_vector(T(id.nl_theta));
   if (!hold_current_in(p, s, unit, T(id.nl_omega), T(i_ref))) return false;
+  const float i_d = num::to_float(s.i_dq.re), i_q = num::to_float(s.i_dq.im);
+  const float v_d = num::to_float(s.v_dq.re), v_q = num::to_float(s.v_dq.im);
+  if (id.nl_phase == kNoLoadRampUp || id.nl_phase == kNoLoadRampDown)
+    ramp_accumulate(id, static_cast<int16_t>(id.nl_phase == kNoLoadRampUp ? 0 : 1), id.nl_omega,
+                    0.5f * id.nl_omega * b.speed * ip.step_time, id.result.rs / b.impedance, i_d, i_q, v_d, v_q);
   id.nl_theta = num::wrap_pi(id.nl_theta + id.nl_omega * b.speed * ip.step_time);
   ++id.nl_counter;
-  if (id.nl_phase == kNoLoadRampUp || id.nl_phase == kNoLoadDwell) {
-    const int32_t end = id.nl_phase == kNoLoadRampUp ? ip.ramp_steps : ip.dwell_steps;
-    if (id.nl_counter >= end) {
+  if (id.nl_phase != kNoLoadLevel) {  // a timed phase
+    const int32_t end = id.nl_phase == kNoLoadRampUp || id.nl_phase == kNoLoadRampDown ? ip.ramp_steps
+                        : id.nl_phase == kNoLoadDwell                                 ? ip.dwell_steps
+                                                                                      : id.nl_settle_steps;
+    if (id.nl_counter < end) return true;
+    id.nl_counter = 0;
+    if (id.nl_phase == kNoLoadRampDown) {
+      finished = true;
+      fit_ramp_inertia(id, b, static_cast<float>(ip.ramp_steps) * ip.step_time, ip.pole_pairs);
+    } else {
       id.nl_phase = static_cast<int16_t>(id.nl_phase + 1);
-      id.nl_counter = 0;
     }
     return true;
   }
-  if (id.nl_phase == kNoLoadRampDown) {
-    finished = id.nl_counter >= ip.ramp_steps;
-    return true;
-  }
   // A level: the window's sums of the current and of v i* (commanded voltage, measured current).
-  const float i_d = num::to_float(s.i_dq.re), i_q = num::to_float(s.i_dq.im);
-  const float v_d = num::to_float(s.v_dq.re), v_q = num::to_float(s.v_dq.im);
   id.nl_sum[0] += i_d;
   id.nl_sum[1] += i_q;
   id.nl_sum[2] += v_d * i_d + v_q * i_q;
@@ -159,7 +170,7 @@ inline bool no_load_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
   const float rated_a = ip.rated_current * b.current;
   const int16_t last = static_cast<int16_t>(kNoLoadLevels - 1);
   if (id.nl_level >= last) {
-    id.nl_phase = kNoLoadRampDown;
+    id.nl_phase = kNoLoadSettle;
     id.nl_counter = 0;
     return true;
   }
@@ -169,7 +180,7 @@ inline bool no_load_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
   const IdentifyResult& r = id.result;
   const bool at_limit = !(r.sat_current[r.no_load_levels - 1] < 0.995f * rated_a);
   if (at_limit && r.sat_stator_flux[r.no_load_levels - 1] < no_load_flux_fraction(last) * ip.stator_flux_rated) {
-    id.nl_phase = kNoLoadRampDown;
+    id.nl_phase = kNoLoadSettle;
     id.nl_counter = 0;
     return true;
   }
