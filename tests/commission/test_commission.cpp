@@ -224,6 +224,20 @@ TEST_P(CommissionNoLoad, MagnetisingInductanceFollowsThePlant) {
   expect_curve_within(r1, GetParam());
 }
 
+// The inertia from the no-load test's ramps (docs/equations.md 13.4) on the same motors: within
+// 5 % of the plant's, and the plant's inertia x 1.1 moves it by 10 % (+-1.5 points).
+TEST_P(CommissionNoLoad, InertiaFollowsThePlant) {
+  const cm::Result base = run(GetParam(), Variant::realistic, cm::PlantChange(), "_nl", true);
+  ASSERT_EQ(base.status, id::kStatusValid);
+  EXPECT_TRUE(row(base, "J (ramps)").pass) << GetParam() << " J error " << row(base, "J (ramps)").error;
+  cm::PlantChange j_up;
+  j_up.inertia_factor = 1.1;
+  const cm::Result r1 = run(GetParam(), Variant::realistic, j_up, "_j", true);
+  ASSERT_EQ(r1.status, id::kStatusValid);
+  EXPECT_NEAR(ratio(r1, base, "J (ramps)"), 1.1, 0.015) << GetParam();
+  EXPECT_TRUE(row(r1, "J (ramps)").pass) << GetParam() << " J error " << row(r1, "J (ramps)").error;
+}
+
 INSTANTIATE_TEST_SUITE_P(Zoo, CommissionNoLoad, ::testing::ValuesIn(kNoLoadMotors));
 
 // The saturated 2.2 kW motor (motors/motulator_2p2kw.toml, a measured curve): every identified

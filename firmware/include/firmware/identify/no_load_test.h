@@ -137,8 +137,14 @@ inline bool no_load_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
                 : id.nl_phase == kNoLoadRampUp   ? id.nl_omega_test * ramp
                 : id.nl_phase == kNoLoadRampDown ? id.nl_omega_test * (1.0f - ramp)
                                                  : id.nl_omega_test;
+  // The dead-time compensation with the identified error amplitude (13.1), as one device drop:
+  // the ramps' air-gap power is then not the difference of two large inverter-loss terms (13.4).
+  ctl::ModulatorParams<T> mp = p.modulator;
+  mp.compensate = true;
+  mp.dead_time_fraction = T(0.0f);
+  mp.device_drop = T(id.result.inverter_amplitude > 0.0f ? id.result.inverter_amplitude / b.voltage : 0.0f);
   const num::Complex<T> unit = num::unit_vector(T(id.nl_theta));
-  if (!hold_current_in(p, s, unit, T(id.nl_omega), T(i_ref))) return false;
+  if (!hold_current_in(p, s, unit, T(id.nl_omega), T(i_ref), mp)) return false;
   const float i_d = num::to_float(s.i_dq.re), i_q = num::to_float(s.i_dq.im);
   const float v_d = num::to_float(s.v_dq.re), v_q = num::to_float(s.v_dq.im);
   if (id.nl_phase == kNoLoadRampUp || id.nl_phase == kNoLoadRampDown)
