@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
       std::printf("| %s | %.5g %s | %.5g %s | %+.4f V | %.3f V | %s |\n", c.name.c_str(), c.identified, c.unit.c_str(),
                   c.truth, c.unit.c_str(), c.error, c.limit, c.pass ? "ok" : "OUTSIDE");
     else if (c.informative)
-      std::printf("| %s | %.5g %s | %.5g %s | %+.3f %% | | not identified |\n", c.name.c_str(), c.identified,
-                  c.unit.c_str(), c.truth, c.unit.c_str(), 100.0 * c.error);
+      std::printf("| %s | %.5g %s | %.5g %s | %+.3f %% | | %s |\n", c.name.c_str(), c.identified, c.unit.c_str(), c.truth,
+                  c.unit.c_str(), 100.0 * c.error,
+                  c.name.rfind("psi_m(", 0) == 0 ? "not judged (outside 50-120 %, or no rated flux)" : "not identified");
     else
       std::printf("| %s | %.5g %s | %.5g %s | %+.3f %% | %.2f %% | %s |\n", c.name.c_str(), c.identified, c.unit.c_str(),
                   c.truth, c.unit.c_str(), 100.0 * c.error, 100.0 * c.limit, c.pass ? "ok" : "OUTSIDE");

@@ -43,13 +43,14 @@ inline void apply_ac_result(MotorConfig& m, const IdentifyResult& r) {
 
 // The configuration the identified motor and inverter give: the motor the drive believed (the
 // nameplate rule, identify/nameplate.h) with the identified values in it (Rs; Lm at the rated
-// flux when the no-load test ran, else the believed one; the leakage and Rr on that Lm),
+// flux and the inertia when the no-load test ran, else the believed ones; the leakage and Rr on that Lm),
 // designed by default_drive_config. A record that is not valid changes nothing.
 inline DriveConfig identified_drive_config(const DriveConfig& before, const IdentifyResult& r) {
   if (r.status != kStatusValid) return before;
   MotorConfig m = before.motor;
   m.rs = r.rs;
   if (r.no_load_levels > 0 && r.lm > 0.0f) m.lm = r.lm;
+  if (r.inertia > 0.0f) m.inertia = r.inertia;
   apply_ac_result(m, r);
   DriveConfig c = default_drive_config(m, identified_board(before.board, r));
   c.mode = before.mode;
