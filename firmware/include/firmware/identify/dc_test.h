@@ -39,17 +39,12 @@ inline bool dc_test_step(const DriveParams<T>& p, DriveState<T>& s, bool& finish
   if (++id.counter < ip.window_steps) return true;
   const float n = static_cast<float>(id.counter);
   const float v_window = id.sum_v / n;
-  id.window_v[id.windows] = v_window;
   id.window_i = id.sum_i / n;
   id.sum_v = 0.0f;
   id.sum_i = 0.0f;
   id.counter = 0;
-  ++id.windows;
-  if (id.windows < kDcMinWindows) return true;
-  const float v_settled = settled_value(id.window_v, id.windows);
-  const bool settled = fabsf(v_settled - v_window) < kSettleTolerance * fabsf(v_settled);
-  if (!settled && id.windows < kDcMaxWindows) return true;
-  if (!settled) id.not_settled = true;
+  float v_settled = 0.0f;
+  if (!level_window_done(id, v_window, kDcMinWindows, kDcMaxWindows, v_settled)) return true;
   finished = dc_next_level(id, v_settled, id.window_i, p.base);
   return true;
 }

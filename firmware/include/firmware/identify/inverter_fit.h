@@ -37,6 +37,23 @@ inline float settled_value(const float* v, int16_t n) {
   return g[2] + d2 * q / (1.0f - q);
 }
 
+// A level's window mean `value` [any unit] has been measured: stores it in id.window_v and
+// returns true when the level has ended, with its value in `level_value`: settled (Aitken's
+// extrapolation and the last window agree within kSettleTolerance) after at least min_windows,
+// or at max_windows, which marks the run not settled (docs/equations.md 13.1). Shared by the DC
+// test and the no-load test (13.3).
+inline bool level_window_done(IdentifyState& id, float value, int16_t min_windows, int16_t max_windows,
+                              float& level_value) {
+  id.window_v[id.windows] = value;
+  ++id.windows;
+  if (id.windows < min_windows) return false;
+  level_value = settled_value(id.window_v, id.windows);
+  const bool settled = fabsf(level_value - value) < kSettleTolerance * fabsf(level_value);
+  if (!settled && id.windows < max_windows) return false;
+  if (!settled) id.not_settled = true;
+  return true;
+}
+
 // Least squares over the upper levels of both axes of V = Rs I + g_axis A (unknowns Rs, A);
 // then the characteristic u(i) at every beta-axis level, u = (V - Rs I) / g_beta at
 // i = (sqrt(3)/2) I. Returns false if the fit is singular or Rs is not positive.

@@ -105,14 +105,9 @@ inline bool no_load_window(IdentifyState& id, const PerUnitBase& b, float step_t
   const float q = hold * (s_im * cosf(3.0f * x) - s_re * sinf(3.0f * x));  // Im(e^{-j3x} S) [pu]
   const float i_mag = sqrtf(i_d * i_d + i_q * i_q) * b.current;
   const float psi = i_mag > 0.0f ? q * b.voltage * b.current / (omega * i_mag) : 0.0f;
-  id.window_v[id.windows] = psi;
   id.window_i = i_mag;
-  ++id.windows;
-  if (id.windows < kNoLoadMinWindows) return false;
-  const float psi_settled = settled_value(id.window_v, id.windows);
-  const bool settled = fabsf(psi_settled - psi) < kSettleTolerance * fabsf(psi_settled);
-  if (!settled && id.windows < kNoLoadMaxWindows) return false;
-  if (!settled) id.not_settled = true;
+  float psi_settled = 0.0f;
+  if (!level_window_done(id, psi, kNoLoadMinWindows, kNoLoadMaxWindows, psi_settled)) return false;
   IdentifyResult& r = id.result;
   const int16_t k = r.no_load_levels;  // the points in the order measured (sorted at the end)
   r.sat_current[k] = id.window_i;
