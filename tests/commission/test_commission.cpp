@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "commission.h"
@@ -268,6 +269,34 @@ TEST(Commission, SaturationCurveOfTheSaturatedMotor) {
   EXPECT_NEAR(ident.lm, row(base, "Lm (rated flux)").identified, 1e-6 * ident.lm);
   ASSERT_TRUE(ident.saturation.has_value());
   for (const auto& c : base.curve) EXPECT_NEAR(ident.psi_m(c.current), c.flux, 1e-6 * c.flux);
+}
+
+// With the no-load test the identified file carries Lm and the inertia, and as a scenario's
+// firmware_motor they become the firmware's belief while the plant keeps the truth.
+TEST(Commission, IdentifiedLmAndInertiaAreTheFirmwaresBelief) {
+  const cm::Result r = run("paper_250w", Variant::realistic, cm::PlantChange(), "_rotfile", true);
+  ASSERT_EQ(r.status, id::kStatusValid);
+  ASSERT_FALSE(r.identified_file.empty());
+  const afo::cfg::MotorParams ident = afo::cfg::load_motor_file(r.identified_file);
+  EXPECT_NEAR(ident.lm, row(r, "Lm (rated flux)").identified, 1e-6 * ident.lm);
+  EXPECT_NEAR(ident.inertia, row(r, "J (ramps)").identified, 1e-6 * ident.inertia);
+  // The run's own plant scenario with the identified file as the firmware's motor.
+  const std::string dir = std::filesystem::path(r.identified_file).parent_path().string();
+  std::ifstream in(dir + "/paper_250w_commission.toml");
+  std::ostringstream text;
+  std::string line;
+  while (std::getline(in, line)) {
+    text << line << "\n";
+    if (line == "[scenario]") text << "firmware_motor = \"" << r.identified_file << "\"\n";
+  }
+  const std::string sc_path = dir + "/firmware_motor_rotating.toml";
+  std::ofstream(sc_path) << text.str();
+  const afo::host::Scenario sc = afo::host::load_scenario(sc_path);
+  const afo::cfg::MotorParams truth = afo::cfg::load_motor_file(motor("paper_250w"));
+  EXPECT_NEAR(sc.plant.motor.inertia, truth.inertia, 1e-12);
+  EXPECT_NEAR(sc.drive.motor.lm, ident.lm, 1e-6 * ident.lm);
+  EXPECT_NEAR(sc.drive.motor.inertia, ident.inertia, 1e-6 * ident.inertia);
+  EXPECT_GT(std::fabs(ident.inertia / truth.inertia - 1.0), 1e-4);  // the belief is the identified value, not the truth
 }
 
 // Without rotation the no-load test is skipped: no curve, the identified file's lm is the
