@@ -14,7 +14,17 @@ enum IdentifyStep {
   kStepNone = 0,
   kStepDcTest = 1,   // stator resistance and inverter voltage error (docs/equations.md 13.1)
   kStepDone = 2,
-  kStepAcTest = 3    // transient inductance and rotor resistance (docs/equations.md 13.2)
+  kStepAcTest = 3,   // transient inductance and rotor resistance (docs/equations.md 13.2)
+  kStepNoLoad = 4    // rotating: magnetising inductance and its saturation curve (docs/equations.md 13.3)
+};
+// The no-load test's phases, in order.
+enum NoLoadPhase {
+  kNoLoadMagnetise = 0,  // the ramps' current on a fixed axis: the rotor flux settles (no torque)
+  kNoLoadRampUp = 1,
+  kNoLoadDwell = 2,      // at the test frequency: the slip settles
+  kNoLoadLevel = 3,
+  kNoLoadSettle = 4,     // the ramps' current at the test frequency: the rotor flux settles
+  kNoLoadRampDown = 5
 };
 enum AcFrequency { kAcHigh = 0, kAcLow = 1, kAcFrequencies = 2 };
 
@@ -24,7 +34,9 @@ enum IdentifyStatus {
   kStatusAborted = 2,    // the identify command was dropped before the end
   kStatusNotSettled = 3, // a level did not settle within kDcMaxWindows (result still written)
   kStatusBadFit = 4,     // the fit gave a non-positive or non-finite Rs
-  kStatusBadAcFit = 5    // the AC test's impedances gave a non-positive or non-finite value
+  kStatusBadAcFit = 5,   // the AC test's impedances gave a non-positive or non-finite value
+  kStatusBadNoLoad = 6,  // the no-load test's curve is not increasing, or Lm is non-positive or non-finite
+  kStatusFluxNotReached = 7  // the nameplate's rated flux needs more than its rated current (check the nameplate)
 };
 
 struct IdentifyResult {
@@ -50,6 +62,22 @@ struct IdentifyResult {
   float r_referred;    // [ohm] R_R = Rr (Lm / Lr)^2
   float l_referred;    // [H] L_M = Lm^2 / Lr, at standstill, incremental at the bias
   float rr;            // [ohm] T circuit with Lls = Llr: Rr = R_R Ls / L_M, Ls = L_M + sigma Ls
+  // The no-load test (docs/equations.md 13.3), rotation allowed; no_load_levels = 0 when it did
+  // not run (identify_rotate off, or the standstill record not valid).
+  int16_t no_load_levels;             // points measured
+  float no_load_omega;                // [rad/s electrical] the test frequency
+  float sat_current[kNoLoadLevels];   // magnetising current i_m = |i_s| [A peak], increasing
+  float sat_stator_flux[kNoLoadLevels];  // stator flux along the current [Wb peak]
+  float sat_flux[kNoLoadLevels];      // magnetising flux psi_m = psi_s - L_l i_m [Wb peak] (T circuit, Lls = Llr)
+  float leakage;                      // [H] L_l = Lls = Llr of the T circuit (docs/equations.md 13.2)
+  float rated_flux;                   // [Wb peak] psi_m at the nameplate's no-load stator flux
+  float rated_current;                // [A peak] i_m there
+  float lm;                           // [H] static psi_m / i_m there
+  // The ramps (docs/equations.md 13.4): the air-gap torque's means at the same stator
+  // frequencies while accelerating and while braking, and the inertia from their difference.
+  float ramp_torque[2];               // [N m] ramp up, ramp down
+  float inertia;                      // [kg m^2] 0 when not measured
+  float standstill_duration;          // [s] of the standstill steps
   float duration;                     // [s] of the whole run
 };
 
@@ -76,6 +104,21 @@ struct IdentifyState {
   float ac_i0;           // [pu] the bias
   float ac_v0;           // [pu] the commanded voltage at the measurement's start
   float ac_sum[4];       // sums of di cos, di sin, dv cos, dv sin [pu]
+  // The no-load test (no_load_test.h). Its windows reuse window_v (the DC test has ended).
+  bool rotate;           // the rotating steps are allowed (DriveCommand::identify_rotate at the start)
+  int16_t nl_phase;      // NoLoadPhase
+  int16_t nl_level;
+  int32_t nl_counter;    // ISR periods in this phase (ramps, dwell) or window (levels)
+  int32_t nl_window_steps;  // ISR periods per window: whole electrical periods
+  int32_t nl_settle_steps;  // ISR periods of kNoLoadMagnetise and kNoLoadSettle (a few T_r)
+  float nl_omega_test;   // [pu] the test frequency, rounded to whole periods of the ISR
+  float nl_omega;        // [pu] the frame's frequency now
+  float nl_theta;        // [rad] the frame's angle
+  float nl_current;      // [pu] this level's current
+  float nl_ramp_current; // [pu] the ramps' current
+  float nl_sum[4];       // this window's sums of i_d, i_q, Re(v i*), Im(v i*) [pu]
+  float ramp_sum[2];     // sums of the air-gap power over the frequency, (P - Rs |i|^2) / omega [pu], up and down
+  int32_t ramp_count[2];
   IdentifyResult result;
   IdentifyState() { reset(); }
   // In place (no temporary: identify_start runs in the ISR).
@@ -101,6 +144,22 @@ struct IdentifyState {
     ac_i0 = 0.0f;
     ac_v0 = 0.0f;
     for (int k = 0; k < 4; ++k) ac_sum[k] = 0.0f;
+    rotate = false;
+    nl_phase = kNoLoadMagnetise;
+    nl_settle_steps = 0;
+    nl_level = 0;
+    nl_counter = 0;
+    nl_window_steps = 1;
+    nl_omega_test = 0.0f;
+    nl_omega = 0.0f;
+    nl_theta = 0.0f;
+    nl_current = 0.0f;
+    nl_ramp_current = 0.0f;
+    for (int k = 0; k < 4; ++k) nl_sum[k] = 0.0f;
+    for (int k = 0; k < 2; ++k) {
+      ramp_sum[k] = 0.0f;
+      ramp_count[k] = 0;
+    }
     for (int k = 0; k < kDcMaxWindows; ++k) window_v[k] = 0.0f;
     result.status = kStatusNone;
     result.rs = 0.0f;
@@ -124,6 +183,21 @@ struct IdentifyState {
     result.r_referred = 0.0f;
     result.l_referred = 0.0f;
     result.rr = 0.0f;
+    result.no_load_levels = 0;
+    result.no_load_omega = 0.0f;
+    for (int k = 0; k < kNoLoadLevels; ++k) {
+      result.sat_current[k] = 0.0f;
+      result.sat_stator_flux[k] = 0.0f;
+      result.sat_flux[k] = 0.0f;
+    }
+    result.leakage = 0.0f;
+    result.rated_flux = 0.0f;
+    result.rated_current = 0.0f;
+    result.lm = 0.0f;
+    result.ramp_torque[0] = 0.0f;
+    result.ramp_torque[1] = 0.0f;
+    result.inertia = 0.0f;
+    result.standstill_duration = 0.0f;
   }
 };
 
