@@ -91,7 +91,6 @@ struct DriveState {
   ctl::CurrentControllerState<T> current;
   ctl::SpeedControllerState<T> speed;
   ctl::RotorFluxModelState<T> flux_model;
-  SaturationState<T> saturation;  // the Lm-dependent coefficients at the flux (saturating motors)
   ctl::FluxReferenceState<T> flux_ref_state;
   ctl::ZeroFrequencyState<T> zero_frequency;
   ctl::VoltageLimitState<T> voltage_limit;
@@ -122,6 +121,10 @@ struct DriveState {
   int32_t snapshot_head;         // next write position
   int32_t snapshot_count;        // valid samples (<= kSnapshotLength)
   identify::IdentifyState identify;  // the identification run and its result record (firmware/identify/)
+  // Last: its copy of the observer's model is large, and the fields the ISR reads every sample
+  // must stay within the Cortex-M4's load offsets from the state's base (VLDR reaches 1020 bytes;
+  // placed among them it cost about 100 instructions per ISR on a linear motor).
+  SaturationState<T> saturation;  // the Lm-dependent coefficients at the flux (saturating motors)
   DriveState()
       : id(kStateIdle), fault(kFaultNone), counter(0), calibrated(false), speed_divider(0),
         theta_e(T(0.0f)), unit_next(T(1.0f), T(0.0f)), theta_slip(T(0.0f)), omega_r(T(0.0f)), omega_r_speed_loop(T(0.0f)), omega_e(T(0.0f)), omega_s(T(0.0f)),

@@ -68,9 +68,6 @@ struct DriveParams {
   ctl::CurrentControllerParams<T> current;
   ctl::SpeedControllerParams<T> speed;
   ctl::RotorFluxModelParams<T> flux_model;
-  // Main-flux saturation: the curve (points 0 = linear, lm) and the coefficients at its knots.
-  ctl::MagnetisingCurveParams<T> magnetising;
-  SaturationKnot<T> saturation_knot[ctl::kMagnetisingCurvePoints];
   ctl::FluxReferenceParams<T> flux_ref;
   ctl::ZeroFrequencyParams<T> zero_frequency;
   ctl::VoltageLimitParams<T> voltage_limit;
@@ -107,6 +104,11 @@ struct DriveParams {
   int32_t current_sum_steps;   // ISR periods, 0 = off
   uint32_t isr_budget_ticks;   // ISR duration limit in HAL timer ticks (isr.h), 0 = off
   int32_t rs_clamp_steps;      // ISR periods with Rs adaptation at its clamp that trip, 0 = off
+  // Main-flux saturation: the curve (points 0 = linear, lm) and the coefficients at its knots.
+  // Last, like DriveState::saturation: the knots are large, and the fields every ISR reads must
+  // stay within the Cortex-M4's load offsets from the parameters' base (VLDR reaches 1020 bytes).
+  ctl::MagnetisingCurveParams<T> magnetising;
+  SaturationKnot<T> saturation_knot[ctl::kMagnetisingCurvePoints];
 };
 
 // Flux-trim integral gain times the rotor time constant (see make_drive_params).
