@@ -16,7 +16,7 @@ gtest_discover_tests(test_zero_frequency_dwell DISCOVERY_TIMEOUT 60 PROPERTIES L
 add_executable(test_fig11_variants test_fig11_variants.cpp)
 target_link_libraries(test_fig11_variants PRIVATE afo_hal_host GTest::gtest_main afo_warnings)
 target_compile_definitions(test_fig11_variants PRIVATE AFO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-# CTest runs the variants that meet the limits; rs_0p8, rs_1p3 and load_10pct do not yet
+# CTest runs the variants that meet the limits; rs_0p8, rs_1p3 and the ideal load_10pct do not yet
 # (docs/results.md, "Figure 11 variants", gives their figures and the command that runs them).
-gtest_discover_tests(test_fig11_variants DISCOVERY_TIMEOUT 60 TEST_FILTER "*brake_0p8s*:*seed_*"
+gtest_discover_tests(test_fig11_variants DISCOVERY_TIMEOUT 60 TEST_FILTER "*brake_0p8s*:*seed_*:*load_10pct_realistic*"
                      PROPERTIES LABELS "scenario" TIMEOUT 900)

@@ -5,7 +5,7 @@
 // high, half the load (10 % of rated), and, in the realistic variant, six other noise seeds.
 // Each variant is the committed scenario file with one line changed, so the rest of the
 // experiment is the paper's. CTest runs the variants the drive meets (tests/regression/CMakeLists.txt);
-// the observer Rs 0.8 x and 1.3 x and the 10 % load do not meet the limits yet (docs/results.md gives
+// the observer Rs 0.8 x and 1.3 x and the ideal 10 % load do not meet the limits yet (docs/results.md gives
 // their figures): `test_fig11_variants` without a filter runs them all.
 #include <gtest/gtest.h>
 
