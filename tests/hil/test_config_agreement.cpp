@@ -178,21 +178,20 @@ TEST(ConfigAgreement, EmittedConfigIsWhatTheFirmwareRuns) {
                           " --no-plots --quick --emit-config " + emitted + " > /dev/null 2>&1";
   ASSERT_EQ(afo::test::run_command(cmd), 0) << cmd;
   const auto defaults = afo::host::load_scenario(afo::test::write_scenario("defaults_for_emit", "sensorless", 1.0, ""));
-  // The file itself, applied to a configuration whose design tables are all different.
-  DriveConfig scrambled = defaults.drive;
-  scrambled.control = afo::fw::ControlDesign{};
-  scrambled.estimator = afo::fw::EstimatorDesign{};
-  scrambled.protection = afo::fw::ProtectionConfig{};
-  afo::host::apply_drive_config_file(emitted, scrambled);
-  expect_same(scrambled, defaults.drive, "emitted file vs defaults");
+  // A configuration file applied to a configuration whose design tables are all different.
+  const auto applied = [&](const std::string& path) {
+    DriveConfig c = defaults.drive;
+    c.control = afo::fw::ControlDesign{};
+    c.estimator = afo::fw::EstimatorDesign{};
+    c.protection = afo::fw::ProtectionConfig{};
+    afo::host::apply_drive_config_file(path, c);
+    return c;
+  };
+  expect_same(applied(emitted), defaults.drive, "emitted file vs defaults");
   // The committed example of docs/file-formats.md is that file: regenerate it with the command in
   // designs/product_250w.toml when the configuration changes.
-  DriveConfig committed = defaults.drive;
-  committed.control = afo::fw::ControlDesign{};
-  committed.estimator = afo::fw::EstimatorDesign{};
-  committed.protection = afo::fw::ProtectionConfig{};
-  afo::host::apply_drive_config_file(afo::test::source_path("designs/product_250w_config.toml"), committed);
-  expect_same(committed, defaults.drive, "designs/product_250w_config.toml vs defaults");
+  expect_same(applied(afo::test::source_path("designs/product_250w_config.toml")), defaults.drive,
+              "designs/product_250w_config.toml vs defaults");
   // And through a scenario, where the scenario's own tables still win.
   const std::string sc = afo::test::write_scenario("names_drive_config", "sensorless", 1.0,
                                                    "[control]\nspeed_bandwidth = 25.0\n");

@@ -11,10 +11,10 @@
 
 #include <cstdio>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "../common/run_command.h"
 #include "../common/scratch_dir.h"
 #include "../common/source_path.h"
 #include "hal_host/hil_simulation.h"
@@ -34,13 +34,6 @@ struct Variant {
 
 void PrintTo(const Variant& v, std::ostream* os) { *os << v.name(); }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void replace_line(std::string& text, const std::string& from, const std::string& to) {
   const std::size_t at = text.find("\n" + from + "\n");
   ASSERT_NE(at, std::string::npos) << "line '" << from << "' not in the committed scenario";
@@ -52,7 +45,7 @@ class Fig11Variant : public testing::TestWithParam<Variant> {};
 TEST_P(Fig11Variant, MeetsFig11Limits) {
   const Variant& v = GetParam();
   const std::string base = "paper_fig11_zero_speed_rs_mismatch";
-  std::string text = read_text(source_path("scenarios/" + base + (v.ideal ? "_ideal" : "") + ".toml"));
+  std::string text = afo::test::read_file(source_path("scenarios/" + base + (v.ideal ? "_ideal" : "") + ".toml"));
   replace_line(text, "motor = \"../motors/paper_250w.toml\"",
                "motor = \"" + source_path("motors/paper_250w.toml") + "\"");
   replace_line(text, v.from, v.to);
